@@ -1240,8 +1240,9 @@ TEST(RelativeOrientation, PlanarScenesClearResultAndAtLeastFivePoint)
 TEST(RelativeRansac, OutliersAtLeastAsFindEssentialMat)
 {
     // Volume pairs, 100 points, 0.5 px, threshold 1 px. An all-inlier sample of 8 at 60 %
-    // outliers has probability C(40, 8) / C(100, 8) = 3.5e-4 (0.4^8 = 6.6e-4 with replacement,
-    // which the engine's stopping rule uses): 10,000 samples miss it in ~3 % of the runs, so at 60 %
+    // outliers has probability C(40, 8) / C(100, 8) = 3.5e-4 (the engine's stopping rule uses it;
+    // 0.4^8 = 6.6e-4 would be sampling with replacement), so 0.999 asks for 19,700 samples and the
+    // default cap of 10,000 misses a clean sample in ~3 % of the runs; at 60 %
     // every method also runs with confidence 0.99999 and at most 30,000 samples, and that is the
     // comparison asserted; the defaults (ours 0.999 / 10,000, findEssentialMat 0.999 / 1,000) are
     // printed.

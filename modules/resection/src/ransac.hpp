@@ -49,15 +49,23 @@ struct RansacStats
  */
 
 //! The number of samples after which an outlier-free one has been drawn with the given
-//! confidence, for an inlier ratio w and sample size s: k = log(1 - p) / log(1 - w^s).
-inline int requiredIterations(double confidence, double inlierRatio, int sampleSize, int cap)
+//! confidence: k = log(1 - p) / log(1 - P), where P is the probability that a sample of s
+//! distinct correspondences out of n, of which `inliers` are inliers, holds inliers only:
+//! P = prod_{j<s} (inliers - j) / (n - j) (drawing without replacement, as the engine does).
+//! The textbook w^s (w = inliers / n) overstates P for small n and large s — for s = 8,
+//! n = 100, w = 0.4 it is 1.6 times P — and stops the loop that much too early.
+inline int requiredIterations(double confidence, int inliers, int n, int sampleSize, int cap)
 {
-    const double ws = std::pow(std::clamp(inlierRatio, 0.0, 1.0), sampleSize);
-    if (ws <= 0.0)
+    if (inliers < sampleSize || n < sampleSize)
         return cap;
-    if (ws >= 1.0)
+    double allInliers = 1.0;
+    for (int j = 0; j < sampleSize; ++j)
+        allInliers *= static_cast<double>(inliers - j) / static_cast<double>(n - j);
+    if (allInliers <= 0.0)
+        return cap;
+    if (allInliers >= 1.0)
         return 1;
-    const double k = std::log(1.0 - confidence) / std::log1p(-ws);
+    const double k = std::log(1.0 - confidence) / std::log1p(-allInliers);
     return k >= cap ? cap : std::max(1, static_cast<int>(std::ceil(k)));
 }
 
@@ -194,8 +202,7 @@ bool ransac(const Estimator& est, const RansacOptions& opt, typename Estimator::
             bestInliers = count;
             found = true;
             needed = std::min(
-                needed, requiredIterations(opt.confidence, static_cast<double>(bestInliers) / n, s,
-                                           opt.maxIterations));
+                needed, requiredIterations(opt.confidence, bestInliers, n, s, opt.maxIterations));
         }
     }
     if (!found)

@@ -22,8 +22,9 @@ enum RansacScore
 
 /** @brief Parameters of the Fischler-Bolles RANSAC front end.
 
-The loop stops when k = log(1 - confidence) / log(1 - w^s) samples have been drawn (w: the inlier
-ratio of the best model so far, s: the sample size), or after maxIterations.
+The loop stops when k = log(1 - confidence) / log(1 - P) samples have been drawn, or after
+maxIterations; P = C(I, s) / C(N, s) is the probability that s distinct points out of N are all
+inliers, for the I inliers of the best model so far (w^s, w = I / N, for large N).
 */
 struct CV_EXPORTS_W_SIMPLE RansacParams
 {

@@ -15,7 +15,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RESECTION_BUILD_TESTS "Build the GoogleTest suite (needs GTest, OpenGV)" ON)
-option(RESECTION_BUILD_PERF "Build the Google Benchmark programs (needs benchmark, OpenGV)" ON)
+option(RESECTION_BUILD_PERF "Build the Google Benchmark programs (needs benchmark; OpenGV optional)" ON)
 option(RESECTION_BUILD_SAMPLES "Build the sample programs" ON)
 option(RESECTION_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RESECTION_WARNINGS_AS_ERRORS "Turn compiler warnings in this project's code into errors" OFF)
@@ -25,8 +25,10 @@ option(RESECTION_WARNINGS_AS_ERRORS "Turn compiler warnings in this project's co
 # OpenCV, Eigen, OpenGV, GoogleTest and benchmark headers stay silent.
 find_package(OpenCV 4.6 REQUIRED core calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-if(RESECTION_BUILD_TESTS OR RESECTION_BUILD_PERF)
+if(RESECTION_BUILD_TESTS)
     find_package(opengv REQUIRED)  # imported target `opengv`; tests and perf only, never the library
+elseif(RESECTION_BUILD_PERF)
+    find_package(opengv QUIET)  # optional for perf: without it the OpenGV peers are not built
 endif()
 if(RESECTION_BUILD_TESTS)
     find_package(GTest REQUIRED)

@@ -7,27 +7,18 @@
 //  BM_Entry_ResectionSolveP3P cv::resection::solveP3P: std::vector<Point3d> / <Point2d> pixels,
 //                             Matx33d K, no distortion, std::vector<Mat> outputs declared outside
 //                             the loop (their buffers are reused, as for cv::solveP3P).
-//  BM_OpenCV_SolveP3P_P3P     cv::solveP3P(..., SOLVEPNP_P3P), the same inputs and outputs.
+//  BM_Entry_SpaceResection    cv::resection::spaceResection: the same points in photogrammetric
+//                             image coordinates (x right, y up, f = fx), the ExteriorOrientation
+//                             output vector reused.
+//  BM_OpenCV_SolveP3P_P3P     cv::solveP3P(..., SOLVEPNP_P3P), the inputs and outputs of the entry.
 //  BM_OpenCV_SolveP3P_AP3P    cv::solveP3P(..., SOLVEPNP_AP3P), the same inputs and outputs.
 //  BM_OpenGV_Kneip / _Gao     opengv::absolute_pose::p3p_kneip / p3p_gao: the CentralAbsoluteAdapter
 //                             of every instance (and its unit bearings and points) is built once,
 //                             outside the timing; the timed call includes OpenGV's own allocation
-//                             of the returned std::vector of transformations.
-// After the table, main() prints the ratios core / p3p_kneip (the two bare kernels) and
-// cv::resection::solveP3P / cv::solveP3P(SOLVEPNP_P3P) (the two cv:: entries), from the CPU time
-// per iteration (less disturbed than the real time by other load on a small shared machine).
-// --benchmark_format and --benchmark_out work as usual.
-// Under AddressSanitizer Eigen replaces malloc by its own aligned allocation (Eigen/src/Core/util/
-// Memory.h tests __SANITIZE_ADDRESS__), but libopengv was built without it: the std::vector<...,
-// Eigen::aligned_allocator> code this file shares with OpenGV (bearingVectors_t, transformations_t)
-// then frees with the wrong function (ASan: bad-free in p3p_kneip). glibc's and ASan's malloc
-// already return 16-byte aligned blocks, Eigen's default alignment, so plain malloc is correct.
-// Must come before the first Eigen include; no other object of these executables emits an
-// out-of-line copy of Eigen's aligned_malloc, so the choice is consistent.
-#if defined(__SANITIZE_ADDRESS__) && !defined(EIGEN_MALLOC_ALREADY_ALIGNED)
-#define EIGEN_MALLOC_ALREADY_ALIGNED 1
-#endif
-
+//                             of the returned std::vector of transformations. Only with OpenGV.
+// Counter `solutions`: solutions returned per call. After the table the ratios of perf/peers.json
+// (program perf_p3p) are printed from the median CPU time per iteration: see ratio_reporter.hpp.
+// Under AddressSanitizer the top-level CMakeLists.txt keeps Eigen's malloc (OpenGV's ABI).
 #include <benchmark/benchmark.h>
 
 #include "ratio_reporter.hpp"
@@ -35,14 +26,13 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/resection.hpp>
 
+#if RESECTION_PERF_HAVE_OPENGV
 #include <opengv/absolute_pose/CentralAbsoluteAdapter.hpp>
 #include <opengv/absolute_pose/methods.hpp>
+#endif
 
 #include <cstdint>
-#include <cstdio>
-#include <map>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "p3p_instances.hpp"
@@ -58,18 +48,20 @@ struct Problems
 {
     std::vector<Eigen::Matrix3d> objectPoints, bearings;  // columns, for the kernel
     std::vector<std::vector<cv::Point3d>> objectCv;
-    std::vector<std::vector<cv::Point2d>> pixels;
+    std::vector<std::vector<cv::Point2d>> pixels, photogrammetric;
     std::vector<cv::Matx33d> K;
+#if RESECTION_PERF_HAVE_OPENGV
     std::vector<opengv::bearingVectors_t> gvBearings;
     std::vector<opengv::points_t> gvPoints;
     std::vector<std::unique_ptr<opengv::absolute_pose::CentralAbsoluteAdapter>> adapters;
+#endif
 
     Problems()
     {
-        objectPoints.reserve(kInstances);
-        bearings.reserve(kInstances);
+#if RESECTION_PERF_HAVE_OPENGV
         gvBearings.resize(kInstances);  // sized up front: the adapters keep references into them
         gvPoints.resize(kInstances);
+#endif
         for (size_t i = 0; i < kInstances; ++i)
         {
             const resection_test::Instance in =
@@ -79,6 +71,11 @@ struct Problems
             objectCv.push_back(resection_test::objectPointsCv(in));
             pixels.push_back(resection_test::imagePointsCv(in));
             K.push_back(resection_test::cameraMatrixCv(in));
+            CV_Assert(in.K(0, 0) == in.K(1, 1));  // photogrammetric coordinates need fx = fy
+            photogrammetric.emplace_back();
+            for (int k = 0; k < 3; ++k)
+                photogrammetric.back().push_back(resection_test::photogrammetricImagePoint(in, k));
+#if RESECTION_PERF_HAVE_OPENGV
             for (int k = 0; k < 3; ++k)
             {
                 gvBearings[i].push_back(in.bearings.col(k));
@@ -86,6 +83,7 @@ struct Problems
             }
             adapters.push_back(std::make_unique<opengv::absolute_pose::CentralAbsoluteAdapter>(
                 gvBearings[i], gvPoints[i]));
+#endif
         }
     }
 };
@@ -96,11 +94,23 @@ const Problems& problems()
     return p;
 }
 
-void setCounters(benchmark::State& state, long long solutions)
+// The timing loop every benchmark shares: solve(i) solves instance i and returns its number of
+// solutions; the instances are cycled.
+template <typename Solve>
+void cycle(benchmark::State& state, Solve&& solve)
 {
+    size_t i = 0;
+    long long total = 0;
+    for (auto _ : state)
+    {
+        total += solve(i);
+        benchmark::ClobberMemory();
+        if (++i == kInstances)
+            i = 0;
+    }
     state.SetItemsProcessed(state.iterations());
     state.counters["solutions"] =
-        benchmark::Counter(static_cast<double>(solutions), benchmark::Counter::kAvgIterations);
+        benchmark::Counter(static_cast<double>(total), benchmark::Counter::kAvgIterations);
 }
 
 void BM_Core_ZengWang(benchmark::State& state)
@@ -108,114 +118,76 @@ void BM_Core_ZengWang(benchmark::State& state)
     const Problems& p = problems();
     std::vector<cv::resection::core::P3PSolution> solutions;
     solutions.reserve(16);
-    size_t i = 0;
-    long long total = 0;
-    for (auto _ : state)
-    {
+    cycle(state, [&](size_t i) {
         solutions.clear();
-        total += cv::resection::core::solveP3PZengWang(p.objectPoints[i], p.bearings[i], solutions);
+        const int n =
+            cv::resection::core::solveP3PZengWang(p.objectPoints[i], p.bearings[i], solutions);
         benchmark::DoNotOptimize(solutions.data());
-        benchmark::ClobberMemory();
-        if (++i == kInstances)
-            i = 0;
-    }
-    setCounters(state, total);
+        return n;
+    });
 }
 
-void BM_Entry_ResectionSolveP3P(benchmark::State& state)
+// cv::resection::solveP3P (flags < 0) or cv::solveP3P(flags), the same inputs and outputs.
+void runSolveP3P(benchmark::State& state, int flags)
 {
     const Problems& p = problems();
     std::vector<cv::Mat> rvecs, tvecs;
-    size_t i = 0;
-    long long total = 0;
-    for (auto _ : state)
-    {
-        total += cv::resection::solveP3P(p.objectCv[i], p.pixels[i], p.K[i], cv::noArray(), rvecs, tvecs);
+    cycle(state, [&](size_t i) {
+        const int n = flags < 0 ? cv::resection::solveP3P(p.objectCv[i], p.pixels[i], p.K[i],
+                                                          cv::noArray(), rvecs, tvecs)
+                                : cv::solveP3P(p.objectCv[i], p.pixels[i], p.K[i], cv::noArray(),
+                                               rvecs, tvecs, flags);
         benchmark::DoNotOptimize(rvecs.data());
         benchmark::DoNotOptimize(tvecs.data());
-        benchmark::ClobberMemory();
-        if (++i == kInstances)
-            i = 0;
-    }
-    setCounters(state, total);
+        return n;
+    });
 }
 
-void runOpenCV(benchmark::State& state, int flags)
+void BM_Entry_ResectionSolveP3P(benchmark::State& state) { runSolveP3P(state, -1); }
+void BM_OpenCV_SolveP3P_P3P(benchmark::State& state) { runSolveP3P(state, cv::SOLVEPNP_P3P); }
+void BM_OpenCV_SolveP3P_AP3P(benchmark::State& state) { runSolveP3P(state, cv::SOLVEPNP_AP3P); }
+
+void BM_Entry_SpaceResection(benchmark::State& state)
 {
     const Problems& p = problems();
-    std::vector<cv::Mat> rvecs, tvecs;
-    size_t i = 0;
-    long long total = 0;
-    for (auto _ : state)
-    {
-        total += cv::solveP3P(p.objectCv[i], p.pixels[i], p.K[i], cv::noArray(), rvecs, tvecs, flags);
-        benchmark::DoNotOptimize(rvecs.data());
-        benchmark::DoNotOptimize(tvecs.data());
-        benchmark::ClobberMemory();
-        if (++i == kInstances)
-            i = 0;
-    }
-    setCounters(state, total);
+    std::vector<cv::resection::ExteriorOrientation> solutions;
+    cycle(state, [&](size_t i) {
+        const int n = cv::resection::spaceResection(p.objectCv[i], p.photogrammetric[i],
+                                                    p.K[i](0, 0), solutions);
+        benchmark::DoNotOptimize(solutions.data());
+        return n;
+    });
 }
 
-void BM_OpenCV_SolveP3P_P3P(benchmark::State& state) { runOpenCV(state, cv::SOLVEPNP_P3P); }
-void BM_OpenCV_SolveP3P_AP3P(benchmark::State& state) { runOpenCV(state, cv::SOLVEPNP_AP3P); }
+BENCHMARK(BM_Core_ZengWang)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Entry_ResectionSolveP3P)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Entry_SpaceResection)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_OpenCV_SolveP3P_P3P)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_OpenCV_SolveP3P_AP3P)->Unit(benchmark::kNanosecond);
 
+#if RESECTION_PERF_HAVE_OPENGV
 void runOpenGV(benchmark::State& state, bool gao)
 {
     const Problems& p = problems();
-    size_t i = 0;
-    long long total = 0;
-    for (auto _ : state)
-    {
+    cycle(state, [&](size_t i) {
         const opengv::transformations_t T = gao ? opengv::absolute_pose::p3p_gao(*p.adapters[i])
                                                 : opengv::absolute_pose::p3p_kneip(*p.adapters[i]);
         benchmark::DoNotOptimize(T.data());
-        total += static_cast<long long>(T.size());
-        if (++i == kInstances)
-            i = 0;
-    }
-    setCounters(state, total);
+        return static_cast<int>(T.size());
+    });
 }
 
 void BM_OpenGV_Kneip(benchmark::State& state) { runOpenGV(state, false); }
 void BM_OpenGV_Gao(benchmark::State& state) { runOpenGV(state, true); }
 
-BENCHMARK(BM_Core_ZengWang)->Unit(benchmark::kNanosecond);
-BENCHMARK(BM_Entry_ResectionSolveP3P)->Unit(benchmark::kNanosecond);
-BENCHMARK(BM_OpenCV_SolveP3P_P3P)->Unit(benchmark::kNanosecond);
-BENCHMARK(BM_OpenCV_SolveP3P_AP3P)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_OpenGV_Kneip)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_OpenGV_Gao)->Unit(benchmark::kNanosecond);
-
-using resection_perf::RatioReporter;
-
-void printRatio(const RatioReporter& rep, const char* label, const char* numerator,
-                const char* denominator)
-{
-    const double a = rep.nanoseconds(numerator), b = rep.nanoseconds(denominator);
-    if (a > 0.0 && b > 0.0)
-        std::printf("ratio %-46s %.3f  (%.1f ns / %.1f ns)\n", label, a / b, a, b);
-    else
-        std::printf("ratio %-46s n/a (a benchmark was filtered out)\n", label);
-}
+#endif
 
 }  // namespace
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    (void)problems();  // generate the instances and build the OpenGV adapters before timing
-    RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    std::fflush(stdout);
-    printRatio(reporter, "core / opengv p3p_kneip:", "BM_Core_ZengWang", "BM_OpenGV_Kneip");
-    printRatio(reporter, "cv::resection::solveP3P / cv::solveP3P(P3P):", "BM_Entry_ResectionSolveP3P",
-               "BM_OpenCV_SolveP3P_P3P");
-    printRatio(reporter, "cv::resection::solveP3P / cv::solveP3P(AP3P):", "BM_Entry_ResectionSolveP3P",
-               "BM_OpenCV_SolveP3P_AP3P");
-    benchmark::Shutdown();
-    return 0;
+    // Generate the instances and build the OpenGV adapters before timing.
+    return resection_perf::runMain(argc, argv, "perf_p3p", [] { (void)problems(); });
 }

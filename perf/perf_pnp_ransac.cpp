@@ -18,35 +18,40 @@
 //  opengv          opengv::sac::Ransac<AbsolutePoseSacProblem>(KNEIP).computeModel(); the adapter
 //                  (unit bearings, points) of every instance is built once, outside the timing
 //  opengv_optimize the same plus AbsolutePoseSacProblem::optimizeModelCoefficients on the inliers
+//                  (the two OpenGV rows only when OpenGV was found)
 //
-// Each benchmark iteration is one call on one of kInstances instances, cycled. Counters:
+// Each benchmark iteration is one pass over the first `timed` instances of the scene (all 16, or
+// 4 at 80 % outliers), so every repetition times the same calls: RANSAC times vary several-fold
+// between instances, and a run of one or two calls per repetition would time different
+// instances for different solvers. Time = per pass; items_per_second = calls per second. Counters:
 //  rot_err         mean rotation error (rad) of the calls timed;
 //  med_rot_err     median rotation error over all kInstances instances (one untimed pass per
 //                  benchmark, the same instances for every solver; +inf counted for no pose);
 //  success         share of those instances with a pose within 1e-3 rad.
-// After the table, main() prints the ratios of the CPU time per call ours / cv_P3P (the issue's
-// target: at least 3x faster, i.e. a ratio <= 0.333), ours / cv_AP3P, ours / cv_USAC and
-// ours / opengv per scene, and the accuracy pass of every solver.
-// Under AddressSanitizer Eigen replaces malloc by its own aligned allocation: see perf_p3p.cpp.
-#if defined(__SANITIZE_ADDRESS__) && !defined(EIGEN_MALLOC_ALREADY_ALIGNED)
-#define EIGEN_MALLOC_ALREADY_ALIGNED 1
-#endif
-
+// After the table the ratios of perf/peers.json (program perf_pnp_ransac) are printed from the
+// median CPU time per pass (= per call on the same instances): ours / cv_P3P (the target of issue 3: at least 3x faster, a ratio
+// <= 0.333), ours / cv_AP3P, ours / cv_USAC and ours / opengv per scene; then the accuracy pass
+// of every solver.
+// Under AddressSanitizer the top-level CMakeLists.txt keeps Eigen's malloc (OpenGV's ABI).
 #include <benchmark/benchmark.h>
 
 #include "ratio_reporter.hpp"
 
 #include <Eigen/Core>
+#if RESECTION_PERF_HAVE_OPENGV
 #include <opengv/types.hpp>  // before the sac headers, which use Eigen's macros
+#endif
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/resection.hpp>
 #include <opencv2/resection/robust.hpp>
 
+#if RESECTION_PERF_HAVE_OPENGV
 #include <opengv/absolute_pose/CentralAbsoluteAdapter.hpp>
 #include <opengv/sac/Ransac.hpp>
 #include <opengv/sac_problems/absolute_pose/AbsolutePoseSacProblem.hpp>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +69,9 @@
 namespace {
 
 using namespace resection_test;
+#if RESECTION_PERF_HAVE_OPENGV
 using Problem = opengv::sac_problems::absolute_pose::AbsolutePoseSacProblem;
+#endif
 
 constexpr std::uint64_t kSeed = 20240611u;
 constexpr int kInstances = 16;
@@ -77,10 +84,14 @@ struct SceneDef
     const char* name;
     int points;
     double outliers;
+    int timed;  //!< instances 0..timed-1 make one benchmark iteration (<= kInstances)
 };
 
-const SceneDef kScenes[] = {
-    {"500pts_30out", 500, 0.3}, {"3000pts_50out", 3000, 0.5}, {"3000pts_80out", 3000, 0.8}};
+// The slow peers take ~0.3 s per call at 80 % outliers: a pass over 4 instances keeps ten
+// repetitions of them within a minute.
+const SceneDef kScenes[] = {{"500pts_30out", 500, 0.3, kInstances},
+                            {"3000pts_50out", 3000, 0.5, kInstances},
+                            {"3000pts_80out", 3000, 0.8, 4}};
 constexpr int kSceneCount = 3;
 
 enum class Solver
@@ -107,17 +118,22 @@ const char* solverName(Solver s)
     return "?";
 }
 
-const Solver kSolvers[] = {Solver::Ours,   Solver::CvP3P,  Solver::CvAP3P,
-                           Solver::CvUsac, Solver::OpenGV, Solver::OpenGVOptimize};
+const Solver kSolvers[] = {Solver::Ours,   Solver::CvP3P,         Solver::CvAP3P, Solver::CvUsac,
+#if RESECTION_PERF_HAVE_OPENGV
+                           Solver::OpenGV, Solver::OpenGVOptimize
+#endif
+};
 
 // One instance, with everything every solver reads precomputed; immutable after construction.
 struct Instance
 {
     PnPScene scene;
     cv::Mat K;  // CV_64F 3x3
+#if RESECTION_PERF_HAVE_OPENGV
     opengv::bearingVectors_t bearings;
     opengv::points_t points;
     std::unique_ptr<opengv::absolute_pose::CentralAbsoluteAdapter> adapter;
+#endif
 };
 
 struct Scenes
@@ -138,6 +154,7 @@ struct Scenes
                 auto in = std::make_unique<Instance>();
                 in->scene = makePnPScene(spec);
                 in->K = cv::Mat(in->scene.K).clone();
+#if RESECTION_PERF_HAVE_OPENGV
                 for (int k = 0; k < spec.points; ++k)
                 {
                     in->bearings.push_back(observedBearing(in->scene, k));
@@ -146,6 +163,7 @@ struct Scenes
                 }
                 in->adapter = std::make_unique<opengv::absolute_pose::CentralAbsoluteAdapter>(
                     in->bearings, in->points);
+#endif
                 byScene[static_cast<size_t>(s)].push_back(std::move(in));
             }
     }
@@ -176,15 +194,15 @@ double solveOnce(Solver solver, const Instance& in, Outputs& o)
         p.threshold = kThreshold;
         p.confidence = kConfidence;
         p.maxIterations = kMaxIterations;
-        ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, in.K, cv::noArray(), o.rvec,
-                                           o.tvec, o.inliers, p);
+        ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, in.K, cv::noArray(),
+                                           o.rvec, o.tvec, o.inliers, p);
         break;
     }
     case Solver::CvP3P:
     case Solver::CvAP3P:
-        ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, in.K, cv::noArray(), o.rvec, o.tvec,
-                                false, kMaxIterations, static_cast<float>(kThreshold), kConfidence,
-                                o.inliersMat,
+        ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, in.K, cv::noArray(), o.rvec,
+                                o.tvec, false, kMaxIterations, static_cast<float>(kThreshold),
+                                kConfidence, o.inliersMat,
                                 solver == Solver::CvP3P ? cv::SOLVEPNP_P3P : cv::SOLVEPNP_AP3P);
         break;
     case Solver::CvUsac: {
@@ -199,10 +217,10 @@ double solveOnce(Solver solver, const Instance& in, Outputs& o)
     }
     case Solver::OpenGV:
     case Solver::OpenGVOptimize: {
+#if RESECTION_PERF_HAVE_OPENGV
         auto problem = std::make_shared<Problem>(*in.adapter, Problem::KNEIP, false);
-        opengv::sac::Ransac<Problem> ransac(kMaxIterations,
-                                            1.0 - std::cos(std::atan(kThreshold / sc.K(0, 0))),
-                                            kConfidence);
+        opengv::sac::Ransac<Problem> ransac(
+            kMaxIterations, 1.0 - std::cos(std::atan(kThreshold / sc.K(0, 0))), kConfidence);
         ransac.sac_model_ = problem;
         if (!ransac.computeModel())
             return std::numeric_limits<double>::infinity();
@@ -213,6 +231,9 @@ double solveOnce(Solver solver, const Instance& in, Outputs& o)
             return std::numeric_limits<double>::infinity();
         const Eigen::Matrix3d Rwc = T.block<3, 3>(0, 0);
         return rotationAngleBetween(Rwc.transpose(), sc.R);
+#else
+        return std::numeric_limits<double>::infinity();  // not registered without OpenGV
+#endif
     }
     }
     if (!ok)
@@ -255,21 +276,23 @@ void runBenchmark(benchmark::State& state, Solver solver, int scene)
 {
     const auto& instances = scenes().byScene[static_cast<size_t>(scene)];
     const Accuracy& acc = accuracy(solver, scene);  // before the timed loop
+    const size_t timed = static_cast<size_t>(kScenes[scene].timed);
+    CV_Assert(timed >= 1 && timed <= instances.size());
     Outputs o;
-    size_t i = 0;
     double errSum = 0.0;
     long long calls = 0;
     for (auto _ : state)
     {
-        const double e = solveOnce(solver, *instances[i], o);
-        benchmark::DoNotOptimize(e);
-        benchmark::ClobberMemory();
-        errSum += std::isfinite(e) ? e : 0.0;
-        ++calls;
-        if (++i == instances.size())
-            i = 0;
+        for (size_t i = 0; i < timed; ++i)
+        {
+            const double e = solveOnce(solver, *instances[i], o);
+            benchmark::DoNotOptimize(e);
+            benchmark::ClobberMemory();
+            errSum += std::isfinite(e) ? e : 0.0;
+            ++calls;
+        }
     }
-    state.SetItemsProcessed(state.iterations());
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(timed));
     state.counters["rot_err"] = calls ? errSum / static_cast<double>(calls) : 0.0;
     state.counters["med_rot_err"] = acc.median;
     state.counters["success"] = static_cast<double>(acc.successes) / kInstances;
@@ -280,58 +303,37 @@ std::string benchmarkName(Solver solver, int scene)
     return std::string(kScenes[scene].name) + "/" + solverName(solver);
 }
 
-using resection_perf::RatioReporter;
-
-void printRatio(const RatioReporter& rep, int scene, Solver numerator, Solver denominator)
-{
-    const std::string a = benchmarkName(numerator, scene), b = benchmarkName(denominator, scene);
-    const double ta = rep.nanoseconds(a), tb = rep.nanoseconds(b);
-    const std::string label = std::string(kScenes[scene].name) + ": " + solverName(numerator) + " / " +
-                              solverName(denominator) + ":";
-    if (ta > 0.0 && tb > 0.0)
-        std::printf("ratio %-40s %8.4f  (%.1f us / %.1f us; %.1fx faster)\n", label.c_str(), ta / tb,
-                    ta * 1e-3, tb * 1e-3, tb / ta);
-    else
-        std::printf("ratio %-40s n/a (a benchmark was filtered out)\n", label.c_str());
-}
-
 }  // namespace
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    cv::setNumThreads(1);  // one thread for every solver (cv::solvePnPRansac does not use more anyway)
-    (void)scenes();        // generate the instances and build the OpenGV adapters before timing
-    for (int s = 0; s < kSceneCount; ++s)
-        for (Solver solver : kSolvers)
-            benchmark::RegisterBenchmark(benchmarkName(solver, s).c_str(),
-                                         [solver, s](benchmark::State& st) { runBenchmark(st, solver, s); })
-                ->Unit(benchmark::kMicrosecond);
-    RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    std::fflush(stdout);
-    std::printf("settings of every solver: threshold %.1f px, confidence %.3f, maxIterations %d, "
-                "%d instances per scene, one thread\n",
-                kThreshold, kConfidence, kMaxIterations, kInstances);
-    for (int s = 0; s < kSceneCount; ++s)
-    {
-        printRatio(reporter, s, Solver::Ours, Solver::CvP3P);
-        printRatio(reporter, s, Solver::Ours, Solver::CvAP3P);
-        printRatio(reporter, s, Solver::Ours, Solver::CvUsac);
-        printRatio(reporter, s, Solver::Ours, Solver::OpenGV);
-        printRatio(reporter, s, Solver::Ours, Solver::OpenGVOptimize);
-    }
-    for (int s = 0; s < kSceneCount; ++s)
-        for (Solver solver : kSolvers)
-        {
-            if (reporter.nanoseconds(benchmarkName(solver, s)) < 0.0)
-                continue;
-            const Accuracy& a = accuracy(solver, s);
-            std::printf("accuracy %-30s median rot err %.3g rad, worst %.3g rad, %d/%d within 1e-3 rad\n",
-                        benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes, kInstances);
-        }
-    benchmark::Shutdown();
-    return 0;
+    const auto prepare = [] {
+        cv::setNumThreads(
+            1);          // one thread for every solver (cv::solvePnPRansac uses no more anyway)
+        (void)scenes();  // generate the instances and build the OpenGV adapters before timing
+        for (int s = 0; s < kSceneCount; ++s)
+            for (Solver solver : kSolvers)
+                benchmark::RegisterBenchmark(
+                    benchmarkName(solver, s).c_str(),
+                    [solver, s](benchmark::State& st) { runBenchmark(st, solver, s); })
+                    ->Unit(benchmark::kMicrosecond);
+    };
+    const auto after = [](const resection_perf::RatioReporter& reporter) {
+        std::printf(
+            "settings of every solver: threshold %.1f px, confidence %.3f, maxIterations %d, "
+            "%d instances per scene, one thread\n",
+            kThreshold, kConfidence, kMaxIterations, kInstances);
+        for (int s = 0; s < kSceneCount; ++s)
+            for (Solver solver : kSolvers)
+            {
+                if (reporter.nanoseconds(benchmarkName(solver, s)) < 0.0)
+                    continue;
+                const Accuracy& a = accuracy(solver, s);
+                std::printf(
+                    "accuracy %-30s median rot err %.3g rad, worst %.3g rad, %d/%d within 1e-3 "
+                    "rad\n",
+                    benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes, kInstances);
+            }
+    };
+    return resection_perf::runMain(argc, argv, "perf_pnp_ransac", prepare, after);
 }

@@ -14,17 +14,17 @@
 //                             std::vector<Point2d> pixels, 4xN output.
 //  BM_TriangulatePoints3D/N   the same plus cv::convertPointsFromHomogeneous (what a caller needs
 //                             to get Nx3 points, as intersectTwinP4P returns).
-// After the table main() prints the ratios of points per second, ours / cv::triangulatePoints, from
-// the CPU time per iteration.
+// After the table the ratios of perf/peers.json (program perf_twin_p4p) are printed: CPU time per
+// iteration ours / cv::triangulatePoints on the same N points (the inverse of the ratio of points
+// per second: 0.5 means ours intersects twice as many points per second).
 #include <benchmark/benchmark.h>
+
+#include "ratio_reporter.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/resection/intersection.hpp>
 
 #include <cstdint>
-#include <cstdio>
-#include <map>
-#include <string>
 #include <vector>
 
 #include "twin_p4p_core.hpp"
@@ -162,112 +162,10 @@ BENCHMARK(BM_TriangulatePoints3D)
     ->Arg(10000)
     ->Unit(benchmark::kMicrosecond);
 
-// Forwards everything to the display reporter and keeps the CPU time per iteration of every run
-// (mean over repetitions, when aggregates are reported), keyed by the full run name.
-class RatioReporter : public benchmark::BenchmarkReporter
-{
-public:
-    explicit RatioReporter(benchmark::BenchmarkReporter* display) : display_(display) {}
-
-    bool ReportContext(const Context& context) override { return display_->ReportContext(context); }
-
-    void ReportRuns(const std::vector<Run>& runs) override
-    {
-        for (const Run& r : runs)
-        {
-            if (r.error_occurred)
-                continue;
-            const double ns = r.GetAdjustedCPUTime() * nanosecondsPer(r.time_unit);
-            if (r.run_type == Run::RT_Iteration)
-            {
-                Sum& s = sums_[r.run_name.function_name + "/" + r.run_name.args];
-                s.ns += ns;
-                s.count += 1;
-            }
-            else if (r.aggregate_name == "mean")
-                means_[r.run_name.function_name + "/" + r.run_name.args] = ns;
-        }
-        display_->ReportRuns(runs);
-    }
-
-    void Finalize() override { display_->Finalize(); }
-
-    double nanoseconds(const std::string& name) const
-    {
-        const auto m = means_.find(name);
-        if (m != means_.end())
-            return m->second;
-        const auto it = sums_.find(name);
-        return it == sums_.end() || it->second.count == 0 ? -1.0 : it->second.ns / it->second.count;
-    }
-
-private:
-    static double nanosecondsPer(benchmark::TimeUnit unit)
-    {
-        switch (unit)
-        {
-        case benchmark::kNanosecond: return 1.0;
-        case benchmark::kMicrosecond: return 1e3;
-        case benchmark::kMillisecond: return 1e6;
-        case benchmark::kSecond: return 1e9;
-        }
-        return 1.0;
-    }
-
-    struct Sum
-    {
-        double ns = 0.0;
-        int count = 0;
-    };
-    benchmark::BenchmarkReporter* display_;
-    std::map<std::string, Sum> sums_;
-    std::map<std::string, double> means_;
-};
-
-// Points per second of `ours` over those of `theirs` (both process the same N points).
-void printRatio(const RatioReporter& rep, const char* label, const std::string& ours,
-                const std::string& theirs, int n)
-{
-    const double a = rep.nanoseconds(ours), b = rep.nanoseconds(theirs);
-    if (a > 0.0 && b > 0.0)
-        std::printf("points/s ratio %-58s %6.2f  (%.3g vs %.3g points/s)\n", label, b / a,
-                    1e9 * n / a, 1e9 * n / b);
-    else
-        std::printf("points/s ratio %-58s n/a (a benchmark was filtered out)\n", label);
-}
-
 }  // namespace
 
 int main(int argc, char** argv)
 {
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    (void)problem(100);  // generate both scenes before any timing
-    RatioReporter reporter(benchmark::CreateDefaultDisplayReporter());
-    benchmark::RunSpecifiedBenchmarks(&reporter);
-    std::fflush(stdout);
-    const char* names[3] = {"virtual basis", "least squares", "paper"};
-    for (int n : {100, 10000})
-    {
-        const std::string N = std::to_string(n);
-        for (int m = 0; m < 3; ++m)
-        {
-            const std::string run = "BM_TwinP4P/method:" + std::to_string(m) + "/N:" + N;
-            printRatio(
-                reporter,
-                ("intersectTwinP4P (" + std::string(names[m]) + ") / triangulatePoints, N=" + N)
-                    .c_str(),
-                run, "BM_TriangulatePoints/N:" + N, n);
-            printRatio(
-                reporter,
-                ("intersectTwinP4P (" + std::string(names[m]) + ") / triangulatePoints+3D, N=" + N)
-                    .c_str(),
-                run, "BM_TriangulatePoints3D/N:" + N, n);
-        }
-    }
-    printRatio(reporter, "kernel (virtual basis) / triangulatePoints, N=10000",
-               "BM_TwinP4P_Kernel/method:0/N:10000", "BM_TriangulatePoints/N:10000", 10000);
-    benchmark::Shutdown();
-    return 0;
+    // Generate both scenes before any timing.
+    return resection_perf::runMain(argc, argv, "perf_twin_p4p", [] { (void)problem(100); });
 }

@@ -16,6 +16,8 @@ packages=(
     python3-dev pybind11-dev python3-pybind11 python3-opencv python3-numpy python3-pytest
     # formatting (.clang-format)
     clang-format-14
+    # plots of the accuracy suite (perf/accuracy/plot_accuracy.py)
+    python3-matplotlib
 )
 
 missing=()

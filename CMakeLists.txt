@@ -19,6 +19,7 @@ option(RESECTION_BUILD_PERF "Build the Google Benchmark programs (needs benchmar
 option(RESECTION_BUILD_SAMPLES "Build the sample programs" ON)
 option(RESECTION_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RESECTION_WARNINGS_AS_ERRORS "Turn compiler warnings in this project's code into errors" OFF)
+option(RESECTION_BUILD_PYTHON "Build the Python extension `resection` (pybind11; python/)" ON)
 
 # ---- dependencies -------------------------------------------------------------------------------
 # Imported targets put their include directories on the command line as -isystem, so warnings in
@@ -37,6 +38,22 @@ if(RESECTION_BUILD_TESTS)
 endif()
 if(RESECTION_BUILD_PERF)
     find_package(benchmark REQUIRED)
+endif()
+if(RESECTION_BUILD_PYTHON)
+    # Debian's /usr/bin/python3 has the numpy and cv2 the extension is used with; the `python3`
+    # first on PATH may be another interpreter without them. pip/scikit-build-core set it.
+    if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+        set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of the extension")
+    endif()
+    find_package(Python 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+    # pybind11 of that interpreter first (pip's in an isolated build), else the system's CMake package
+    execute_process(COMMAND "${Python_EXECUTABLE}" -c "import pybind11; print(pybind11.get_cmake_dir())"
+                    OUTPUT_VARIABLE _resection_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE _resection_pybind11_rc ERROR_QUIET)
+    if(_resection_pybind11_rc EQUAL 0 AND NOT pybind11_DIR)
+        set(pybind11_DIR "${_resection_pybind11_dir}")
+    endif()
+    find_package(pybind11 2.10 CONFIG REQUIRED)
 endif()
 
 # ---- flags --------------------------------------------------------------------------------------
@@ -80,7 +97,9 @@ endif()
 if(RESECTION_BUILD_SAMPLES)
     add_subdirectory(samples)
 endif()
-# Python bindings (pybind11, `python/`) will be added here.
+if(RESECTION_BUILD_PYTHON)
+    add_subdirectory(python)  # <build>/python/resection: PYTHONPATH=<build>/python
+endif()
 
 # ---- documentation (optional) -------------------------------------------------------------------
 find_package(Doxygen QUIET)
@@ -105,4 +124,5 @@ endif()
 
 message(STATUS "resection ${PROJECT_VERSION}: ${CMAKE_BUILD_TYPE}, OpenCV ${OpenCV_VERSION}, "
                "Eigen ${Eigen3_VERSION}, tests=${RESECTION_BUILD_TESTS}, perf=${RESECTION_BUILD_PERF}, "
-               "samples=${RESECTION_BUILD_SAMPLES}, sanitize=${RESECTION_SANITIZE}")
+               "samples=${RESECTION_BUILD_SAMPLES}, python=${RESECTION_BUILD_PYTHON}, "
+               "sanitize=${RESECTION_SANITIZE}")

@@ -14,6 +14,8 @@ packages=(
     libopengv-dev libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
     # Python bindings and their tests (Debian's python3 + numpy 1.24 + OpenCV 4.6 + pybind11 2.10)
     python3-dev pybind11-dev python3-pybind11 python3-opencv python3-numpy python3-pytest
+    # `python3 -m venv` (with pip) for the pip install check; pip fetches scikit-build-core, pybind11
+    python3-venv
     # formatting (.clang-format)
     clang-format-14
     # plots of the accuracy suite (perf/accuracy/plot_accuracy.py)

@@ -24,6 +24,13 @@ else
     args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=)
 fi
 
+# The Python extension is built for Debian's interpreter (numpy 1.24, cv2 4.6), not for whatever
+# `python3` comes first on PATH; PYTHON=/path/to/python3 or -DPython_EXECUTABLE=... override it.
+if [[ " $* " != *" -DPython_EXECUTABLE="* ]]; then
+    python=${PYTHON:-/usr/bin/python3}
+    [[ -x "$python" ]] && args+=("-DPython_EXECUTABLE=$python")
+fi
+
 cmake "${args[@]}" "$@"
 
 build_args=(--build "$build_dir" --parallel "${JOBS:-2}")

@@ -37,3 +37,11 @@ add_test(NAME consumer_project
                  "-DCONSUMER_CXX_FLAGS=${_consumer_flags}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
 set_tests_properties(consumer_project PROPERTIES TIMEOUT 600 LABELS packaging)
+
+# The C++ side of the Python suite's bit-for-bit comparison (test/python/cpp_reference.cpp): the
+# public API only, run by test/python/test_resection.py (found through RESECTION_CPP_REFERENCE or
+# <build>/test/resection_cpp_reference) and by perf/bench_python.py.
+add_executable(resection_cpp_reference "${CMAKE_CURRENT_SOURCE_DIR}/python/cpp_reference.cpp")
+target_include_directories(resection_cpp_reference PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(resection_cpp_reference PRIVATE opencv_resection opencv_core Eigen3::Eigen)
+resection_target_warnings(resection_cpp_reference)

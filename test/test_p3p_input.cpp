@@ -138,6 +138,19 @@ TEST(P3PInput, OutputLayouts)
     std::vector<cv::Mat> stale(7), stale2(7);
     ASSERT_EQ(cv::resection::solveP3P(in.X, in.uv, in.K, cv::noArray(), stale, stale2), n);
     EXPECT_EQ(stale.size(), static_cast<size_t>(n));
+    // std::vector<UMat> (cv2's UMat variant passes these): the same values, 3x1 CV_64F each.
+    std::vector<cv::UMat> ru, tu;
+    ASSERT_EQ(cv::resection::solveP3P(in.X, in.uv, in.K, cv::noArray(), ru, tu), n);
+    ASSERT_EQ(ru.size(), static_cast<size_t>(n));
+    ASSERT_EQ(tu.size(), static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+    {
+        const cv::Mat r = ru[i].getMat(cv::ACCESS_READ), t = tu[i].getMat(cv::ACCESS_READ);
+        EXPECT_EQ(r.type(), CV_64F);
+        EXPECT_EQ(r.size(), cv::Size(1, 3));
+        EXPECT_EQ(cv::norm(r - r0[i], cv::NORM_INF), 0.0);
+        EXPECT_EQ(cv::norm(t - t0[i], cv::NORM_INF), 0.0);
+    }
 }
 
 TEST(P3PInput, DistortedPixelsAreUndistorted)

@@ -16,6 +16,9 @@ if(COMMAND ocv_define_module)
         ocv_include_directories("${EIGEN_INCLUDE_PATH}")
     endif()
     ocv_define_module(resection opencv_core opencv_calib3d WRAP python)
+    # The sources are C++17 (std::clamp, aggregates with default member initialisers) while OpenCV
+    # 4.x builds its modules as C++11; the public headers stay C++11 (cv2.cpp includes them).
+    set_target_properties(${the_module} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
     if(TARGET Eigen3::Eigen)
         ocv_target_link_libraries(${the_module} PRIVATE Eigen3::Eigen)
     endif()

@@ -198,6 +198,17 @@ void writeVectors(OutputArrayOfArrays out, const Vec3d* v, int count)
         }
         return;
     }
+    if (kind == _InputArray::STD_VECTOR_UMAT)  // e.g. cv2's UMat variant of solveP3P
+    {
+        out.create(count, 1, CV_MAKETYPE(depth, 1));
+        for (int i = 0; i < count; ++i)
+        {
+            out.create(3, 1, depth, i, true);
+            UMat dst = out.getUMat(i);  // shares the element's buffer, already 3x1 of depth
+            Mat(3, 1, CV_64F, const_cast<double*>(v[i].val)).convertTo(dst, depth);
+        }
+        return;
+    }
     if (count == 0)
     {
         out.release();

@@ -169,24 +169,29 @@ CV_EXPORTS_W int relativeOrientation(
     CV_OUT std::vector<RelativeOrientation>& solutions,
     const RelativeOrientationParams& params = RelativeOrientationParams());
 
-/** @overload
-@param points1 see above.
-@param points2 see above.
-@param cameraMatrix1 see above.
-@param distCoeffs1 see above.
-@param cameraMatrix2 see above.
-@param distCoeffs2 see above.
-@param solutions see above.
-@param params see above.
+/** @brief relativeOrientation that also returns the report of its closed-form stage (Python:
+relativeOrientationWithReport).
+
+The same computation and results as the overload above, plus the eigenvalues of X^T X, the
+threshold of eq. 12 and every approximation before refinement.
+
+@param points1 see relativeOrientation.
+@param points2 see relativeOrientation.
+@param cameraMatrix1 see relativeOrientation.
+@param distCoeffs1 see relativeOrientation.
+@param cameraMatrix2 see relativeOrientation.
+@param distCoeffs2 see relativeOrientation.
+@param solutions see relativeOrientation.
+@param params see relativeOrientation.
 @param report output: the eigenvalues, the threshold and every approximation before refinement.
 @return the number of solutions.
 */
-CV_EXPORTS_W int relativeOrientation(InputArray points1, InputArray points2,
-                                     InputArray cameraMatrix1, InputArray distCoeffs1,
-                                     InputArray cameraMatrix2, InputArray distCoeffs2,
-                                     CV_OUT std::vector<RelativeOrientation>& solutions,
-                                     const RelativeOrientationParams& params,
-                                     CV_OUT RelativeOrientationReport& report);
+CV_EXPORTS_AS(relativeOrientationWithReport)
+int relativeOrientation(InputArray points1, InputArray points2, InputArray cameraMatrix1,
+                        InputArray distCoeffs1, InputArray cameraMatrix2, InputArray distCoeffs2,
+                        CV_OUT std::vector<RelativeOrientation>& solutions,
+                        const RelativeOrientationParams& params,
+                        CV_OUT RelativeOrientationReport& report);
 
 /** @brief relativeOrientation in the paper's form: image coordinates and one principal distance.
 

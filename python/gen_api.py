@@ -1,0 +1,429 @@
+"""Reads the public headers of the resection module and writes, for the pybind11 extension:
+
+  api_generated.inc  C++ tables: per Python function its overloads in cv2's argument order
+                     (PyArg_ParseTupleAndKeywords order, number of required arguments, outputs
+                     in the order of the returned tuple, whether cv2 adds a UMat variant: any
+                     InputArray/OutputArray) and the docstring cv2 would carry;
+                     per wrapped struct its Doxygen text and the text of every field.
+  __init__.pyi       the type stub of the `resection` package.
+
+The Python signatures follow the rules of OpenCV's own generator (modules/python/src2/gen2.py,
+FuncVariant.init_pyproto): inputs without defaults first; "big" outputs (OutputArray[OfArrays])
+become optional arguments placed before the first argument with a default (or at the end); every
+output (OutputArray, CV_OUT) is returned after `retval`. Docstrings are the Doxygen comments of the
+declarations, prefixed with '.   ' per line as cv2 does, overloads separated by blank lines.
+
+Usage: python3 gen_api.py OUT_DIR header.hpp [header.hpp ...]
+"""
+
+import os
+import re
+import sys
+
+# ---- parsing ---------------------------------------------------------------------------------
+
+
+def split_args(s):
+    """Split a C++ argument list at top-level commas."""
+    out, depth, cur = [], 0, ""
+    for ch in s:
+        if ch in "(<{":
+            depth += 1
+        elif ch in ")>}":
+            depth -= 1
+        if ch == "," and depth == 0:
+            out.append(cur.strip())
+            cur = ""
+        else:
+            cur += ch
+    if cur.strip():
+        out.append(cur.strip())
+    return out
+
+
+def clean_doc(raw_first, raw_rest):
+    """The docstring as OpenCV's hdr_parser keeps it: the rest of the stripped '/**' line, then the
+    raw following lines up to '*/', stripped as a whole."""
+    doc = raw_first + "\n" + "".join(raw_rest)
+    return doc.strip()
+
+
+class Arg:
+    def __init__(self, text):
+        self.text = text
+        self.out_marker = "CV_OUT" in text
+        t = text.replace("CV_OUT", "").strip()
+        self.defval = None
+        if "=" in t:
+            t, self.defval = [x.strip() for x in t.split("=", 1)]
+        m = re.match(r"(.*?)([A-Za-z_][A-Za-z_0-9]*)$", t)
+        self.ctype = re.sub(r"\s+", " ", m.group(1)).strip()
+        self.name = m.group(2)
+        base = self.ctype.replace("const", "").replace("&", "").strip()
+        self.base = base
+        if base == "InputArray":
+            self.kind, self.pytype = "in_mat", "Mat"
+        elif base == "OutputArray":
+            self.kind, self.pytype = "out_mat", "Mat"
+        elif base == "OutputArrayOfArrays":
+            self.kind, self.pytype = "out_mats", "vector_Mat"
+        elif self.out_marker:
+            self.kind, self.pytype = "out_value", base
+        else:
+            self.kind, self.pytype = "in_value", base
+        self.is_input = self.kind in ("in_mat", "in_value")
+        self.is_big = self.pytype in ("Mat", "vector_Mat")
+
+
+class Func:
+    def __init__(self, name, rettype, args, doc):
+        self.name, self.rettype, self.args, self.doc = name, rettype, args, doc
+        self.pyargs, self.nrequired, self.outs = self.cv2_signature()
+
+    def cv2_signature(self):
+        # gen2.py FuncVariant.init_pyproto, for free functions
+        arglist, outarr, outlist = [], [], []
+        firstopt = 10**6
+        for a in self.args:
+            if not a.is_input:
+                outlist.append(a.name)
+            if (not a.is_input) and a.is_big:
+                outarr.append(a.name)
+                continue
+            if not a.is_input:
+                continue
+            if a.defval is None:
+                arglist.append(a.name)
+            else:
+                firstopt = min(firstopt, len(arglist))
+                if outarr:
+                    arglist += outarr
+                    outarr = []
+                arglist.append(a.name)
+        if outarr:
+            firstopt = min(firstopt, len(arglist))
+            arglist += outarr
+        firstopt = min(firstopt, len(arglist))
+        if self.rettype != "void":
+            outlist = ["retval"] + outlist
+        return arglist, firstopt, outlist
+
+    def prototype(self):
+        req = ", ".join(self.pyargs[: self.nrequired])
+        opt = self.pyargs[self.nrequired:]
+        s = "[, ".join([req] + opt) + "]" * len(opt)
+        outs = ", ".join(self.outs) if self.outs else "None"
+        return "%s(%s) -> %s" % (self.name, s, outs)
+
+
+class Field:
+    def __init__(self, ctype, name, doc):
+        self.ctype, self.name, self.doc = ctype, name, doc
+
+
+class Struct:
+    def __init__(self, name, doc):
+        self.name, self.doc, self.fields = name, doc, []
+
+
+class Enum:
+    def __init__(self, name, doc):
+        self.name, self.doc, self.values = name, doc, []
+
+
+def comment_text(lines):
+    """Text of //! or /** */ comment lines (field and enum value documentation)."""
+    out = []
+    for l in lines:
+        l = l.strip()
+        l = re.sub(r"^/\*\*<?|\*/$|^//!<?", "", l).strip()
+        if l:
+            out.append(l)
+    return " ".join(out)
+
+
+def parse_header(path, funcs, structs, enums):
+    lines = open(path, encoding="utf-8").read().split("\n")
+    i, n = 0, len(lines)
+    doc = ""
+    pending = []  # //! lines before a field / value
+    cur_struct = None
+    cur_enum = None
+    while i < n:
+        line = lines[i]
+        s = line.strip()
+        if s.startswith("/**"):
+            # docstring block (hdr_parser: rest of the first stripped line, then raw lines)
+            first = s[3:]
+            if "*/" in first:
+                doc_text = first[: first.find("*/")].strip()
+                i += 1
+            else:
+                rest = []
+                i += 1
+                while i < n and "*/" not in lines[i]:
+                    rest.append(lines[i] + "\n")
+                    i += 1
+                last = lines[i].strip()
+                rest.append(last[: last.find("*/")] + "\n")
+                doc_text = clean_doc(first, rest)
+                i += 1
+            if cur_struct is not None or cur_enum is not None:
+                pending = [" ".join(doc_text.split())]
+            else:
+                doc = doc_text
+            continue
+        if s.startswith("//!") and not s.startswith("//!<"):
+            if "@addtogroup" in s or s.startswith("//! @}") or s == "//!":
+                i += 1
+                continue
+            pending.append(s)
+            i += 1
+            continue
+        if cur_enum is not None:
+            if s.startswith("};"):
+                enums.append(cur_enum)
+                cur_enum = None
+                pending = []
+            else:
+                m = re.match(r"([A-Z_0-9]+)\s*=\s*([-0-9]+),?\s*(//!<.*)?$", s)
+                if m:
+                    text = comment_text(pending + ([m.group(3)] if m.group(3) else []))
+                    cur_enum.values.append((m.group(1), int(m.group(2)), text))
+                    pending = []
+            i += 1
+            continue
+        m = re.match(r"enum\s+([A-Za-z_0-9]+)\s*$", s)
+        if m and i + 1 < n and lines[i + 1].strip() == "{":
+            cur_enum = Enum(m.group(1), comment_text(pending) or doc)
+            pending, doc = [], ""
+            i += 2
+            continue
+        m = re.match(r"struct\s+CV_EXPORTS_W_SIMPLE\s+([A-Za-z_0-9]+)", s)
+        if m:
+            cur_struct = Struct(m.group(1), doc or comment_text(pending))
+            doc, pending = "", []
+            i += 1
+            continue
+        if cur_struct is not None:
+            if s.startswith("};"):
+                structs.append(cur_struct)
+                cur_struct = None
+                pending = []
+            elif s.startswith("CV_PROP_RW"):
+                m = re.match(r"CV_PROP_RW\s+(.+?)\s+([A-Za-z_0-9]+);\s*(//!<.*)?$", s)
+                text = comment_text(pending + ([m.group(3)] if m.group(3) else []))
+                cur_struct.fields.append(Field(m.group(1), m.group(2), text))
+                pending = []
+            elif s.startswith("CV_WRAP"):
+                pending = []
+            i += 1
+            continue
+        if s.startswith("CV_EXPORTS_W ") or s == "CV_EXPORTS_W" or s.startswith("CV_EXPORTS_AS("):
+            decl = s
+            while ";" not in decl:
+                i += 1
+                decl += " " + lines[i].strip()
+            decl = decl[: decl.rfind(";")]
+            pyname = None
+            m = re.match(r"CV_EXPORTS_AS\(\s*(\w+)\s*\)\s*(.*)$", decl)
+            if m:  # Python name differs from the C++ one (hdr_parser: CV_EXPORTS_AS = CV_WRAP_AS)
+                pyname, decl = m.group(1), "CV_EXPORTS_W " + m.group(2)
+            m = re.match(r"CV_EXPORTS_W\s+(.+?)\s*([A-Za-z_0-9]+)\s*\((.*)\)\s*$", decl)
+            rettype, name, argtext = m.group(1), m.group(2), m.group(3)
+            args = [Arg(a) for a in split_args(argtext)]
+            funcs.append(Func(pyname or name, rettype.strip(), args, doc))
+            doc, pending = "", []
+            i += 1
+            continue
+        if s and not s.startswith("//") and not s.startswith("#"):
+            if not s.startswith("namespace") and not s.startswith("}"):
+                doc = ""
+            pending = []
+        i += 1
+
+
+# ---- C++ output --------------------------------------------------------------------------------
+
+
+def cstr(s):
+    s = s.replace("\\", "\\\\").replace("\n", "\\n").replace('"', '\\"')
+    return '"' + s.encode("ascii", errors="xmlcharrefreplace").decode() + '"'
+
+
+def cv2_docstring(variants):
+    protos, docs = [], []
+    for v in variants:
+        p = v.prototype()
+        if p not in protos:
+            protos.append(p)
+            docs.append(v.doc)
+    full = ""
+    for p, d in zip(protos, docs):
+        full += p + "\n" + "\n".join(".   " + line for line in d.split("\n")) + "\n\n\n\n"
+    return full.strip()
+
+
+def write_cpp(path, funcs, structs, enums):
+    byname = {}
+    for f in funcs:
+        byname.setdefault(f.name, []).append(f)
+    out = ["// Generated by python/gen_api.py from the module's public headers. Do not edit.", ""]
+    out.append("static const ApiFunction kApiFunctions[] = {")
+    for name, variants in byname.items():
+        vs = []
+        for k, v in enumerate(variants):
+            args = ", ".join(cstr(a) for a in v.pyargs)
+            outs = ", ".join(cstr(o) for o in v.outs)
+            umat = "true" if any(a.pytype in ("Mat", "vector_Mat") for a in v.args) else "false"
+            vs.append("        {%d, {%s}, %d, {%s}, %s}" % (k, args, v.nrequired, outs, umat))
+        out.append("    {%s,\n     %s,\n     {\n%s}}," % (cstr(name), cstr(cv2_docstring(variants)),
+                                                      ",\n".join(vs)))
+    out.append("};")
+    out.append("")
+    out.append("static const ApiStruct kApiStructs[] = {")
+    for s in structs:
+        fields = ",\n".join("        {%s, %s}" % (cstr(f.name), cstr(f.doc)) for f in s.fields)
+        out.append("    {%s, %s, {\n%s}}," % (cstr(s.name), cstr(s.doc), fields))
+    out.append("};")
+    out.append("")
+    out.append("static const ApiEnumValue kApiEnumValues[] = {")
+    for e in enums:
+        for name, value, _ in e.values:
+            out.append("    {%s, %s, %d}," % (cstr(e.name), cstr(name), value))
+    out.append("};")
+    open(path, "w", encoding="ascii").write("\n".join(out) + "\n")
+
+
+# ---- stub output -------------------------------------------------------------------------------
+
+IN_TYPES = {
+    "InputArray": "_InputArray",
+    "double": "float",
+    "int": "int",
+    "bool": "bool",
+    "int64": "int",
+    "Point2d": "_Point2d",
+    "Vec4d": "_Vec",
+    "Matx33d": "numpy.ndarray",
+}
+FIELD_TYPES = {
+    "double": "float",
+    "int": "int",
+    "bool": "bool",
+    "int64": "int",
+    "Vec3d": "tuple[float, float, float]",
+    "Vec4d": "tuple[float, float, float, float]",
+    "Matx33d": "numpy.ndarray",
+    "std::vector<double>": "numpy.ndarray | tuple[()]",
+    "std::vector<int>": "numpy.ndarray | tuple[()]",
+}
+RET_TYPES = {
+    "int": "int",
+    "bool": "bool",
+    "double": "float",
+    "Matx33d": "numpy.ndarray",
+    "Vec4d": "tuple[float, float, float, float]",
+}
+
+
+def pytype_in(a, structs):
+    b = a.base
+    if b in structs:
+        return b
+    return IN_TYPES.get(b, "typing.Any")
+
+
+def pytype_out(a, structs):
+    b = a.base
+    if a.kind == "out_mat":
+        return "numpy.ndarray | None"
+    if a.kind == "out_mats":
+        return "tuple[numpy.ndarray, ...]"
+    m = re.match(r"std::vector<(\w+)>", b)
+    if m and m.group(1) in structs:
+        return "tuple[%s, ...]" % m.group(1)
+    if b in structs:
+        return b
+    return "typing.Any"
+
+
+def field_type(ctype, structs):
+    m = re.match(r"std::vector<(\w+)>", ctype)
+    if m and m.group(1) in structs:
+        return "tuple[%s, ...]" % m.group(1)
+    return FIELD_TYPES.get(ctype, "typing.Any")
+
+
+def write_pyi(path, funcs, structs, enums, version):
+    snames = {s.name for s in structs}
+    byname = {}
+    for f in funcs:
+        byname.setdefault(f.name, []).append(f)
+    o = ['"""Type stub of the `resection` package (generated by python/gen_api.py from the C++ headers)."""',
+         "", "import typing", "", "import numpy", "",
+         "_InputArray = typing.Union[numpy.ndarray, tuple[float, ...], float, None]",
+         "_OutputArray = typing.Union[numpy.ndarray, None]",
+         "_Point2d = typing.Sequence[float]",
+         "_Vec = typing.Union[numpy.ndarray, tuple[float, ...]]", "",
+         "__version__: str", "",
+         "class error(Exception):",
+         "    code: int", "    msg: str", "    err: str", "    func: str", "    file: str", "    line: int", "",
+         "def cpp_build_info() -> dict[str, str]: ...", ""]
+    for e in enums:
+        for name, value, _ in e.values:
+            o.append("%s: int  # %s.%s = %d" % (name, e.name, name, value))
+    o.append("")
+    for s in structs:
+        o.append("class %s:" % s.name)
+        o.append('    """%s"""' % s.doc.replace('"""', "'''").replace("\\", "\\\\"))
+        o.append("    def __init__(self) -> None: ...")
+        for f in s.fields:
+            o.append("    %s: %s" % (f.name, field_type(f.ctype, snames)))
+        o.append("")
+    for name, variants in byname.items():
+        for v in variants:
+            params = []
+            amap = {a.name: a for a in v.args}
+            for k, pa in enumerate(v.pyargs):
+                a = amap[pa]
+                if a.is_input:
+                    t = pytype_in(a, snames)
+                elif a.kind == "out_mats":
+                    t = "typing.Sequence[numpy.ndarray] | None"
+                else:
+                    t = "_OutputArray"
+                params.append("%s: %s%s" % (pa, t, " = ..." if k >= v.nrequired else ""))
+            outs = []
+            for oname in v.outs:
+                if oname == "retval":
+                    rt = v.rettype
+                    outs.append(snames and rt in snames and rt or RET_TYPES.get(rt, "typing.Any"))
+                else:
+                    outs.append(pytype_out(amap[oname], snames))
+            ret = "None" if not outs else (outs[0] if len(outs) == 1 else "tuple[%s]" % ", ".join(outs))
+            if len(variants) > 1:
+                o.append("@typing.overload")
+            o.append("def %s(%s) -> %s:" % (name, ", ".join(params), ret))
+            first = v.doc.split("\n")[0].replace("@brief ", "").replace('"""', "'''").replace("\\", "\\\\")
+            o.append('    """%s"""' % (v.prototype() + "\n\n    " + first))
+            o.append("    ...")
+            o.append("")
+    open(path, "w", encoding="utf-8").write("\n".join(o) + "\n")
+
+
+def main():
+    outdir = sys.argv[1]
+    headers = sys.argv[2:]
+    funcs, structs, enums = [], [], []
+    for h in headers:
+        parse_header(h, funcs, structs, enums)
+    if not funcs or not structs:
+        sys.exit("gen_api.py: nothing found in " + " ".join(headers))
+    os.makedirs(outdir, exist_ok=True)
+    write_cpp(os.path.join(outdir, "api_generated.inc"), funcs, structs, enums)
+    write_pyi(os.path.join(outdir, "__init__.pyi"), funcs, structs, enums, "")
+
+
+if __name__ == "__main__":
+    main()

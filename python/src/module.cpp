@@ -1,0 +1,973 @@
+// The standalone Python extension `resection._resection` (re-exported by the package `resection`):
+// every public function and struct of cv::resection with the calling convention of OpenCV's own
+// generated bindings (cv2.resection), so one Python program runs against either.
+//
+// The argument lists, their order, the number of required arguments, the order of the returned
+// tuple and the docstrings come from the headers (api_generated.inc, written by gen_api.py at build
+// time). Each overload below only converts its arguments (in C++ declaration order, as cv2 does),
+// calls the C++ function with the GIL released and stores its outputs by name.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/resection.hpp>
+
+#include <cstdlib>
+#include <exception>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "convert.hpp"
+
+namespace py = pybind11;
+namespace rs = cv::resection;
+using namespace resection_py;
+
+namespace {
+
+// ---- the generated API tables -----------------------------------------------------------------
+
+struct ApiVariant
+{
+    int index;
+    std::vector<const char*> args;  // Python positional order
+    int nrequired;
+    std::vector<const char*> outs;  // order of the returned tuple
+    bool umat;                      // cv2 also generates a UMat variant (array arguments)
+};
+struct ApiFunction
+{
+    const char* name;
+    const char* doc;
+    std::vector<ApiVariant> variants;
+};
+struct ApiField
+{
+    const char* name;
+    const char* doc;
+};
+struct ApiStruct
+{
+    const char* name;
+    const char* doc;
+    std::vector<ApiField> fields;
+};
+struct ApiEnumValue
+{
+    const char* enumName;
+    const char* name;
+    int value;
+};
+
+#include "api_generated.inc"
+
+const ApiStruct& apiStruct(const std::string& name)
+{
+    for (const auto& s : kApiStructs)
+        if (name == s.name)
+            return s;
+    throw std::logic_error("resection: struct " + name + " missing from the headers' API table");
+}
+
+const char* fieldDoc(const ApiStruct& s, const char* field)
+{
+    for (const auto& f : s.fields)
+        if (std::string(f.name) == field)
+            return f.doc;
+    throw std::logic_error(std::string("resection: field ") + s.name + "." + field +
+                           " missing from the headers' API table");
+}
+
+// ---- errors -------------------------------------------------------------------------------------
+
+PyObject* g_error = nullptr;  // resection.error, created once at import
+
+[[noreturn]] void raiseCvError(const cv::Exception& e)
+{
+    py::object inst = py::reinterpret_borrow<py::object>(g_error)(py::str(e.what()));
+    inst.attr("file") = py::str(e.file);
+    inst.attr("func") = py::str(e.func);
+    inst.attr("line") = py::int_(e.line);
+    inst.attr("code") = py::int_(e.code);
+    inst.attr("msg") = py::str(e.msg);
+    inst.attr("err") = py::str(e.err);
+    PyErr_SetObject(g_error, inst.ptr());
+    throw py::error_already_set();
+}
+
+[[noreturn]] void raiseCvError(const std::string& what)
+{
+    py::object inst = py::reinterpret_borrow<py::object>(g_error)(py::str(what));
+    inst.attr("msg") = py::str(what);
+    inst.attr("code") = py::int_((int)cv::Error::StsError);
+    PyErr_SetObject(g_error, inst.ptr());
+    throw py::error_already_set();
+}
+
+/** The exception cv2 raises for a failed argument conversion outside overload resolution. */
+[[noreturn]] void raiseConvError(const ConvError& e)
+{
+    if (e.cvError)
+        raiseCvError(e.msg);
+    if (e.overflow || e.valueError)
+    {
+        PyErr_SetString(e.overflow ? PyExc_OverflowError : PyExc_ValueError, e.msg.c_str());
+        throw py::error_already_set();
+    }
+    throw py::type_error(e.msg);
+}
+
+/** Runs the C++ call without the GIL (as cv2's ERRWRAP2) and maps its exceptions. */
+template <typename F>
+auto callCv(F&& f) -> decltype(f())
+{
+    std::exception_ptr ep;
+    if constexpr (std::is_void_v<decltype(f())>)
+    {
+        {
+            py::gil_scoped_release nogil;
+            try
+            {
+                f();
+            }
+            catch (...)
+            {
+                ep = std::current_exception();
+            }
+        }
+        if (ep)
+            std::rethrow_exception(ep);
+    }
+    else
+    {
+        decltype(f()) r{};
+        {
+            py::gil_scoped_release nogil;
+            try
+            {
+                r = f();
+            }
+            catch (...)
+            {
+                ep = std::current_exception();
+            }
+        }
+        if (ep)
+            std::rethrow_exception(ep);
+        return r;
+    }
+}
+
+// ---- one overload attempt -----------------------------------------------------------------------
+
+/** Arguments of one overload, bound like PyArg_ParseTupleAndKeywords("O..|O..") does, converted on
+demand; a conversion failure throws ConvError (the overload is skipped). Outputs are stored by name
+and returned in the generated order. In `umat` mode (cv2's UMat variant of every function with
+arrays) array arguments must be cv2.UMat or None. */
+class Call
+{
+public:
+    Call(const char* fname, const ApiVariant& v, const py::args& args, const py::kwargs& kw,
+         bool umat)
+        : v_(v), umat_(umat), slots_(v.args.size())
+    {
+        const size_t npos = args.size();
+        const size_t nmax = v.args.size();
+        if (npos > nmax)
+        {
+            std::ostringstream s;
+            s << fname << "() takes at most " << nmax << " argument" << (nmax == 1 ? "" : "s")
+              << " (" << npos + kw.size() << " given)";
+            throw ConvError{s.str()};
+        }
+        // the checks of CPython's vgetargskeywords, in its order: per parameter (duplicate,
+        // missing required), then unknown keywords
+        for (size_t i = 0; i < nmax; ++i)
+        {
+            py::handle byName;
+            if (kw.contains(v.args[i]))
+                byName = kw[v.args[i]];
+            if (i < npos)
+            {
+                if (byName)
+                {
+                    std::ostringstream s;
+                    s << "argument for " << fname << "() given by name ('" << v.args[i]
+                      << "') and position (" << i + 1 << ")";
+                    throw ConvError{s.str()};
+                }
+                slots_[i] = args[i];
+            }
+            else
+            {
+                slots_[i] = byName;
+                if (!byName && (int)i < v.nrequired)
+                {
+                    std::ostringstream s;
+                    s << fname << "() missing required argument '" << v.args[i] << "' (pos "
+                      << i + 1 << ")";
+                    throw ConvError{s.str()};
+                }
+            }
+        }
+        for (auto item : kw)
+        {
+            const std::string key = py::str(item.first);
+            size_t k = 0;
+            while (k < nmax && key != v.args[k])
+                ++k;
+            if (k == nmax)
+                throw ConvError{"'" + key + "' is an invalid keyword argument for " + fname + "()"};
+        }
+    }
+
+    py::handle arg(const char* name) const
+    {
+        for (size_t i = 0; i < v_.args.size(); ++i)
+            if (std::string(v_.args[i]) == name)
+                return slots_[i];
+        throw std::logic_error(std::string("resection: no argument ") + name);
+    }
+
+    // UMat mode (cv2's UMat variant): a cv2.UMat is read with get(); anything cv2 can map to a
+    // UMat (what converts to a Mat) is taken as a Mat (cv2 4.6 maps it to an EMPTY UMat, whose
+    // result is meaningless); the rest fails with cv2's message.
+    cv::Mat in(const char* name)
+    {
+        py::handle o = arg(name);
+        if (umat_ && o && isUMat(o))
+        {
+            py::object a = py::reinterpret_borrow<py::object>(o).attr("get")();
+            keep_.push_back(a);
+            return toMat(a, name, false, keep_);
+        }
+        return umat_ ? umatFallback([&] { return toMat(o, name, false, keep_); }, name)
+                     : toMat(o, name, false, keep_);
+    }
+    OutMat out(const char* name)
+    {
+        py::handle o = arg(name);
+        if (umat_ && o && isUMat(o))
+            return OutMat();  // returned as a new numpy array
+        return umat_ ? umatFallback([&] { return toOutMat(o, name, keep_); }, name)
+                     : toOutMat(o, name, keep_);
+    }
+    OutMats outs(const char* name)
+    {
+        return toOutMats(arg(name), name, umat_, keep_);  // same messages in both variants
+    }
+    double dbl(const char* name, double def = 0) { return toDouble(arg(name), name, def); }
+    int i32(const char* name, int def = 0) { return toInt(arg(name), name, def); }
+    bool boolean(const char* name, bool def) { return toBool(arg(name), name, def); }
+    cv::Point2d point(const char* name) { return toPoint2d(arg(name), name, cv::Point2d()); }
+
+    template <typename S>
+    S obj(const char* name, const char* cppName, const S& def = S())
+    {
+        py::handle o = arg(name);
+        if (!o || o.is_none())
+            return def;
+        if (!py::isinstance<S>(o))
+            throw ConvError{std::string("Expected ") + cppName + " for argument '" + name + "'"};
+        return o.cast<S>();
+    }
+
+    void set(const char* name, py::object value) { results_[name] = std::move(value); }
+
+    py::object result() const
+    {
+        if (v_.outs.empty())
+            return py::none();
+        auto get = [&](const char* n) {
+            auto it = results_.find(n);
+            if (it == results_.end())
+                throw std::logic_error(std::string("resection: output ") + n + " not set");
+            return it->second;
+        };
+        if (v_.outs.size() == 1)
+            return get(v_.outs[0]);
+        py::tuple t(v_.outs.size());
+        for (size_t i = 0; i < v_.outs.size(); ++i)
+            t[i] = get(v_.outs[i]);
+        return std::move(t);
+    }
+
+private:
+    template <typename F>
+    static auto umatFallback(F&& f, const char* name) -> decltype(f())
+    {
+        try
+        {
+            return f();
+        }
+        catch (const ConvError&)
+        {
+            throw ConvError{std::string("Expected Ptr<cv::UMat> for argument '") + name + "'"};
+        }
+    }
+
+    const ApiVariant& v_;
+    bool umat_;
+    std::vector<py::handle> slots_;
+    std::vector<py::object> keep_;  // arrays the Mat headers point into
+    std::map<std::string, py::object> results_;
+};
+
+using Impl = std::function<void(Call&)>;
+
+py::object dispatch(const ApiFunction& f, const std::vector<Impl>& impls, const py::args& args,
+                    const py::kwargs& kw)
+{
+    std::vector<ConvError> errors;
+    for (size_t k = 0; k < f.variants.size(); ++k)
+    {
+        for (int mode = 0; mode < (f.variants[k].umat ? 2 : 1); ++mode)
+        {
+            try
+            {
+                Call c(f.name, f.variants[k], args, kw, mode == 1);
+                impls[k](c);
+                return c.result();
+            }
+            catch (const ConvError& e)
+            {
+                errors.push_back(e);
+            }
+            catch (const cv::Exception& e)
+            {
+                raiseCvError(e);
+            }
+            catch (const py::error_already_set&)
+            {
+                throw;
+            }
+            catch (const std::logic_error&)
+            {
+                throw;
+            }
+            catch (const std::exception& e)
+            {
+                raiseCvError(e.what());
+            }
+        }
+    }
+    if (errors.size() == 1)  // cv2: a single variant reports its conversion error itself
+        raiseConvError(errors[0]);
+    std::string msg = "Overload resolution failed:";
+    for (const auto& e : errors)
+        msg += "\n - " + e.msg;
+    raiseCvError(cv::Exception(cv::Error::StsBadArg, msg, f.name, "", -1));
+    return py::none();
+}
+
+// ---- conversions of the wrapped types -------------------------------------------------------------
+
+template <typename T>
+py::tuple structsToTuple(const std::vector<T>& v)
+{
+    py::tuple t(v.size());
+    for (size_t i = 0; i < v.size(); ++i)
+        t[i] = py::cast(v[i]);
+    return t;
+}
+
+template <typename S>
+std::vector<S> toStructVec(py::handle o, const char* name)
+{
+    std::vector<S> out;  // cv2's pyopencv_to_generic_vec
+    if (!o || o.is_none())
+        return out;
+    if (!PySequence_Check(o.ptr()))
+        throw ConvError{seqMsg(name)};
+    py::sequence seq = py::reinterpret_borrow<py::sequence>(o);
+    for (size_t i = 0; i < seq.size(); ++i)
+    {
+        py::object it = seq[i];
+        if (!py::isinstance<S>(it))
+            throw ConvError{itemMsg(name, i)};
+        out.push_back(it.cast<S>());
+    }
+    return out;
+}
+
+/** Runs a setter conversion and turns a ConvError into the exception cv2 raises there. */
+template <typename F>
+void setField(F&& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const ConvError& e)
+    {
+        raiseConvError(e);
+    }
+}
+
+// Field binders with cv2's getter/setter conversions.
+template <typename C>
+struct Fields
+{
+    py::class_<C>& cls;
+    const ApiStruct& api;
+    std::vector<std::string> names;
+
+    Fields& dbl(const char* n, double C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return c.*p; },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toDouble(v, "value", c.*p); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    Fields& i32(const char* n, int C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return c.*p; },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toInt(v, "value", c.*p); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    Fields& i64(const char* n, int64 C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return (long long)(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toInt64(v, "value", c.*p); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    Fields& boolean(const char* n, bool C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return c.*p; },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toBool(v, "value", c.*p); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    template <int m, int k>
+    Fields& matx(const char* n, cv::Matx<double, m, k> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return matxToPy(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toMatx(v, "value", c.*p); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    template <int k>
+    Fields& vec(const char* n, cv::Vec<double, k> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return vecToTuple(c.*p); },
+            [p](C& c, py::handle v) {
+                setField([&] {
+                    cv::Matx<double, k, 1> mx = toMatx(v, "value", cv::Matx<double, k, 1>(c.*p));
+                    c.*p = cv::Vec<double, k>(mx.val);
+                });
+            },
+            fieldDoc(api, n));
+        return *this;
+    }
+    Fields& vecd(const char* n, std::vector<double> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return vecDoubleToPy(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toVecDouble(v, "value"); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    Fields& veci(const char* n, std::vector<int> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return vecIntToPy(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toVecInt(v, "value"); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+    template <typename S>
+    Fields& structs(const char* n, std::vector<S> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return structsToTuple(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toStructVec<S>(v, "value"); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
+
+    /** __repr__ listing every field; checks that the headers' fields are all bound. */
+    void finish(const char* pyName)
+    {
+        if (names.size() != api.fields.size())
+            throw std::logic_error(std::string("resection: ") + pyName +
+                                   ": the bindings and the header disagree on the fields");
+        std::vector<std::string> ns = names;
+        std::string cname = pyName;
+        cls.def("__repr__", [ns, cname](py::object self) {
+            std::string s = cname + "(";
+            for (size_t i = 0; i < ns.size(); ++i)
+            {
+                py::object v = self.attr(ns[i].c_str());
+                std::string r = py::repr(v);
+                if (py::isinstance<py::array>(v))  // one line
+                    r = py::repr(v.attr("tolist")());
+                s += (i ? ", " : "") + ns[i] + "=" + r;
+            }
+            return s + ")";
+        });
+        cls.attr("__module__") = "resection";
+    }
+};
+
+template <typename C>
+Fields<C> bindStruct(py::module_& m, py::class_<C>& cls, const char* name)
+{
+    const ApiStruct& api = apiStruct(name);
+    cls.doc() = api.doc;
+    cls.def(py::init<>());
+    cls.def("__copy__", [](const C& c) { return C(c); });
+    cls.def("__deepcopy__", [](const C& c, py::dict) { return C(c); });
+    (void)m;
+    return Fields<C>{cls, api, {}};
+}
+
+// ---- the functions ----------------------------------------------------------------------------
+
+#define RS_SET_OUT(c, name) c.set(#name, name.result())
+
+std::map<std::string, std::vector<Impl>> functionImpls()
+{
+    std::map<std::string, std::vector<Impl>> f;
+
+    // p3p.hpp
+    f["spaceResection"] = {[](Call& c) {
+        cv::Mat obj = c.in("objectPoints"), img = c.in("imageCoordinates");
+        double pd = c.dbl("principalDistance");
+        std::vector<rs::ExteriorOrientation> sol;
+        int r = callCv([&] { return rs::spaceResection(obj, img, pd, sol); });
+        c.set("retval", py::int_(r));
+        c.set("solutions", structsToTuple(sol));
+    }};
+    f["solveP3P"] = {[](Call& c) {
+        cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                d = c.in("distCoeffs");
+        OutMats rvecs = c.outs("rvecs"), tvecs = c.outs("tvecs");
+        int r = callCv([&] { return rs::solveP3P(obj, img, K, d, rvecs.mats, tvecs.mats); });
+        c.set("retval", py::int_(r));
+        RS_SET_OUT(c, rvecs);
+        RS_SET_OUT(c, tvecs);
+    }};
+    f["popeToRotationMatrix"] = {[](Call& c) {
+        cv::Matx<double, 4, 1> p = toMatx(c.arg("pope"), "pope", cv::Matx<double, 4, 1>());
+        cv::Vec4d pope(p.val);
+        cv::Matx33d R = callCv([&] { return rs::popeToRotationMatrix(pope); });
+        c.set("retval", matxToPy(R));
+    }};
+    f["rotationMatrixToPope"] = {[](Call& c) {
+        cv::Matx33d R = toMatx(c.arg("R"), "R", cv::Matx33d());
+        cv::Vec4d p = callCv([&] { return rs::rotationMatrixToPope(R); });
+        c.set("retval", vecToTuple(p));
+    }};
+    f["exteriorOrientationToRvecTvec"] = {[](Call& c) {
+        auto eo = c.obj<rs::ExteriorOrientation>("eo", "cv::resection::ExteriorOrientation");
+        OutMat rvec = c.out("rvec"), tvec = c.out("tvec");
+        callCv([&] { rs::exteriorOrientationToRvecTvec(eo, rvec.mat, tvec.mat); });
+        RS_SET_OUT(c, rvec);
+        RS_SET_OUT(c, tvec);
+    }};
+    f["exteriorOrientationFromRvecTvec"] = {[](Call& c) {
+        cv::Mat rvec = c.in("rvec"), tvec = c.in("tvec");
+        auto eo = callCv([&] { return rs::exteriorOrientationFromRvecTvec(rvec, tvec); });
+        c.set("retval", py::cast(eo));
+    }};
+    f["criticalConic"] = {[](Call& c) {
+        auto a = c.obj<rs::ExteriorOrientation>("first", "cv::resection::ExteriorOrientation");
+        auto b = c.obj<rs::ExteriorOrientation>("second", "cv::resection::ExteriorOrientation");
+        double pd = c.dbl("principalDistance");
+        cv::Matx33d C = callCv([&] { return rs::criticalConic(a, b, pd); });
+        c.set("retval", matxToPy(C));
+    }};
+    f["criticalCurveAngle"] = {[](Call& c) {
+        auto a = c.obj<rs::ExteriorOrientation>("first", "cv::resection::ExteriorOrientation");
+        auto b = c.obj<rs::ExteriorOrientation>("second", "cv::resection::ExteriorOrientation");
+        cv::Point2d p = c.point("imagePoint");
+        double pd = c.dbl("principalDistance");
+        double r = callCv([&] { return rs::criticalCurveAngle(a, b, p, pd); });
+        c.set("retval", py::float_(r));
+    }};
+    f["criticalConicPixels"] = {[](Call& c) {
+        cv::Mat r1 = c.in("rvec1"), t1 = c.in("tvec1"), r2 = c.in("rvec2"), t2 = c.in("tvec2"),
+                K = c.in("cameraMatrix");
+        cv::Matx33d C = callCv([&] { return rs::criticalConicPixels(r1, t1, r2, t2, K); });
+        c.set("retval", matxToPy(C));
+    }};
+    f["criticalCurveAnglePixels"] = {[](Call& c) {
+        cv::Mat r1 = c.in("rvec1"), t1 = c.in("tvec1"), r2 = c.in("rvec2"), t2 = c.in("tvec2"),
+                K = c.in("cameraMatrix"), d = c.in("distCoeffs");
+        cv::Point2d p = c.point("imagePoint");
+        double r = callCv([&] { return rs::criticalCurveAnglePixels(r1, t1, r2, t2, K, d, p); });
+        c.set("retval", py::float_(r));
+    }};
+
+    // robust.hpp
+    f["solvePnPRansac"] = {
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                    d = c.in("distCoeffs");
+            OutMat rvec = c.out("rvec"), tvec = c.out("tvec"), inliers = c.out("inliers");
+            auto params = c.obj<rs::RansacParams>("params", "cv::resection::RansacParams");
+            bool r = callCv([&] {
+                return rs::solvePnPRansac(obj, img, K, d, rvec.mat, tvec.mat, inliers.mat, params);
+            });
+            c.set("retval", py::bool_(r));
+            RS_SET_OUT(c, rvec);
+            RS_SET_OUT(c, tvec);
+            RS_SET_OUT(c, inliers);
+        },
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                    d = c.in("distCoeffs");
+            OutMat rvec = c.out("rvec"), tvec = c.out("tvec"), inliers = c.out("inliers");
+            auto params = c.obj<rs::RansacParams>("params", "cv::resection::RansacParams");
+            rs::RansacReport report;
+            bool r = callCv([&] {
+                return rs::solvePnPRansac(obj, img, K, d, rvec.mat, tvec.mat, inliers.mat, params,
+                                          report);
+            });
+            c.set("retval", py::bool_(r));
+            RS_SET_OUT(c, rvec);
+            RS_SET_OUT(c, tvec);
+            RS_SET_OUT(c, inliers);
+            c.set("report", py::cast(report));
+        }};
+
+    // intersection.hpp
+    f["knownPointDistances"] = {[](Call& c) {
+        cv::Mat P = c.in("knownPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                d = c.in("distCoeffs");
+        bool refine = c.boolean("refine", true);
+        cv::Vec4d r = callCv([&] { return rs::knownPointDistances(P, img, K, d, refine); });
+        c.set("retval", vecToTuple(r));
+    }};
+    f["intersectTwinP4P"] = {[](Call& c) {
+        cv::Mat P = c.in("knownPoints"), kl = c.in("knownPixelsLeft"),
+                kr = c.in("knownPixelsRight"), pl = c.in("pixelsLeft"), pr = c.in("pixelsRight"),
+                Kl = c.in("cameraMatrixLeft"), dl = c.in("distCoeffsLeft"),
+                Kr = c.in("cameraMatrixRight"), dr = c.in("distCoeffsRight");
+        OutMat points3d = c.out("points3d");
+        int method = c.i32("method", rs::TWIN_P4P_VIRTUAL_BASIS);
+        OutMat quality = c.out("quality"), residuals = c.out("residuals");
+        bool refine = c.boolean("refineDistances", true);
+        callCv([&] {
+            rs::intersectTwinP4P(P, kl, kr, pl, pr, Kl, dl, Kr, dr, points3d.mat, method,
+                                 quality.mat, residuals.mat, refine);
+        });
+        RS_SET_OUT(c, points3d);
+        RS_SET_OUT(c, quality);
+        RS_SET_OUT(c, residuals);
+    }};
+    f["intersectBarycentric"] = {[](Call& c) {
+        cv::Mat P = c.in("knownPoints"), kl = c.in("knownImageLeft"), kr = c.in("knownImageRight"),
+                il = c.in("imageLeft"), ir = c.in("imageRight");
+        double fl = c.dbl("principalDistanceLeft"), fr = c.dbl("principalDistanceRight");
+        OutMat points3d = c.out("points3d");
+        int method = c.i32("method", rs::TWIN_P4P_VIRTUAL_BASIS);
+        OutMat quality = c.out("quality"), residuals = c.out("residuals");
+        cv::Mat dl = c.in("distancesLeft"), dr = c.in("distancesRight");
+        bool refine = c.boolean("refineDistances", true);
+        callCv([&] {
+            rs::intersectBarycentric(P, kl, kr, il, ir, fl, fr, points3d.mat, method, quality.mat,
+                                     residuals.mat, dl, dr, refine);
+        });
+        RS_SET_OUT(c, points3d);
+        RS_SET_OUT(c, quality);
+        RS_SET_OUT(c, residuals);
+    }};
+    f["intersectTwinP4PTheodolite"] = {[](Call& c) {
+        cv::Mat P = c.in("knownPoints"), kl = c.in("knownDirectionsLeft"),
+                kr = c.in("knownDirectionsRight"), dl = c.in("directionsLeft"),
+                dr = c.in("directionsRight");
+        OutMat points3d = c.out("points3d");
+        int method = c.i32("method", rs::TWIN_P4P_VIRTUAL_BASIS);
+        OutMat quality = c.out("quality"), residuals = c.out("residuals");
+        bool refine = c.boolean("refineDistances", true);
+        callCv([&] {
+            rs::intersectTwinP4PTheodolite(P, kl, kr, dl, dr, points3d.mat, method, quality.mat,
+                                           residuals.mat, refine);
+        });
+        RS_SET_OUT(c, points3d);
+        RS_SET_OUT(c, quality);
+        RS_SET_OUT(c, residuals);
+    }};
+    f["barycentricCoordinates"] = {[](Call& c) {
+        cv::Mat pts = c.in("points"), tet = c.in("tetrahedron");
+        OutMat lambdas = c.out("lambdas");
+        callCv([&] { rs::barycentricCoordinates(pts, tet, lambdas.mat); });
+        RS_SET_OUT(c, lambdas);
+    }};
+
+    // relative.hpp
+    const char* roName = "cv::resection::RelativeOrientationParams";
+    f["relativeOrientation"] = {[roName](Call& c) {
+        cv::Mat p1 = c.in("points1"), p2 = c.in("points2"), K1 = c.in("cameraMatrix1"),
+                d1 = c.in("distCoeffs1"), K2 = c.in("cameraMatrix2"), d2 = c.in("distCoeffs2");
+        auto params = c.obj<rs::RelativeOrientationParams>("params", roName);
+        std::vector<rs::RelativeOrientation> sol;
+        int r =
+            callCv([&] { return rs::relativeOrientation(p1, p2, K1, d1, K2, d2, sol, params); });
+        c.set("retval", py::int_(r));
+        c.set("solutions", structsToTuple(sol));
+    }};
+    // the report overload, CV_EXPORTS_AS(relativeOrientationWithReport) in the header
+    f["relativeOrientationWithReport"] = {[roName](Call& c) {
+        cv::Mat p1 = c.in("points1"), p2 = c.in("points2"), K1 = c.in("cameraMatrix1"),
+                d1 = c.in("distCoeffs1"), K2 = c.in("cameraMatrix2"), d2 = c.in("distCoeffs2");
+        auto params = c.obj<rs::RelativeOrientationParams>("params", roName);
+        std::vector<rs::RelativeOrientation> sol;
+        rs::RelativeOrientationReport report;
+        int r = callCv(
+            [&] { return rs::relativeOrientation(p1, p2, K1, d1, K2, d2, sol, params, report); });
+        c.set("retval", py::int_(r));
+        c.set("solutions", structsToTuple(sol));
+        c.set("report", py::cast(report));
+    }};
+    f["relativeOrientationPhotogrammetric"] = {[roName](Call& c) {
+        cv::Mat i1 = c.in("imageCoordinates1"), i2 = c.in("imageCoordinates2");
+        double pd = c.dbl("principalDistance");
+        auto params = c.obj<rs::RelativeOrientationParams>("params", roName);
+        std::vector<rs::RelativeOrientation> sol;
+        rs::RelativeOrientationReport report;
+        int r = callCv([&] {
+            return rs::relativeOrientationPhotogrammetric(i1, i2, pd, sol, params, report);
+        });
+        c.set("retval", py::int_(r));
+        c.set("solutions", structsToTuple(sol));
+        c.set("report", py::cast(report));
+    }};
+    auto findRO = [roName](Call& c, bool withReport) {
+        cv::Mat p1 = c.in("points1"), p2 = c.in("points2"), K1 = c.in("cameraMatrix1"),
+                d1 = c.in("distCoeffs1"), K2 = c.in("cameraMatrix2"), d2 = c.in("distCoeffs2");
+        OutMat R = c.out("R"), t = c.out("t"), inliers = c.out("inliers");
+        auto params = c.obj<rs::RansacParams>("params", "cv::resection::RansacParams");
+        auto roParams = c.obj<rs::RelativeOrientationParams>("roParams", roName);
+        rs::RelativeOrientation orientation;
+        rs::RansacReport report;
+        bool r = callCv([&] {
+            if (withReport)
+                return rs::findRelativeOrientation(p1, p2, K1, d1, K2, d2, R.mat, t.mat,
+                                                   orientation, inliers.mat, params, roParams,
+                                                   report);
+            return rs::findRelativeOrientation(p1, p2, K1, d1, K2, d2, R.mat, t.mat, orientation,
+                                               inliers.mat, params, roParams);
+        });
+        c.set("retval", py::bool_(r));
+        RS_SET_OUT(c, R);
+        RS_SET_OUT(c, t);
+        c.set("orientation", py::cast(orientation));
+        RS_SET_OUT(c, inliers);
+        if (withReport)
+            c.set("report", py::cast(report));
+    };
+    f["findRelativeOrientation"] = {[findRO](Call& c) { findRO(c, false); },
+                                    [findRO](Call& c) { findRO(c, true); }};
+    f["relativeOrientationToRt"] = {[](Call& c) {
+        auto o =
+            c.obj<rs::RelativeOrientation>("orientation", "cv::resection::RelativeOrientation");
+        OutMat R = c.out("R"), t = c.out("t");
+        callCv([&] { rs::relativeOrientationToRt(o, R.mat, t.mat); });
+        RS_SET_OUT(c, R);
+        RS_SET_OUT(c, t);
+    }};
+    f["relativeOrientationFromRt"] = {[](Call& c) {
+        cv::Mat R = c.in("R"), t = c.in("t");
+        auto o = callCv([&] { return rs::relativeOrientationFromRt(R, t); });
+        c.set("retval", py::cast(o));
+    }};
+    f["relativeOrientationFromAngles"] = {[](Call& c) {
+        double a = c.dbl("phi1"), b = c.dbl("kappa1"), o = c.dbl("omega2"), p = c.dbl("phi2"),
+               k = c.dbl("kappa2");
+        auto r = callCv([&] { return rs::relativeOrientationFromAngles(a, b, o, p, k); });
+        c.set("retval", py::cast(r));
+    }};
+    return f;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_resection, m)
+{
+    py::options options;
+    options.disable_function_signatures();  // the docstrings carry cv2's signature lines
+    initPyTypes();
+#if PYBIND11_VERSION_MAJOR == 2 && PYBIND11_VERSION_MINOR < 12
+    // pybind11 < 2.12 reads numpy 2's dtype layout wrongly (silently wrong strides): refuse.
+    {
+        const std::string npv = py::str(py::module_::import("numpy").attr("__version__"));
+        if (std::atoi(npv.c_str()) >= 2)
+            throw py::import_error(
+                "resection was built with pybind11 < 2.12, which does not "
+                "support numpy " +
+                npv +
+                ": rebuild with pybind11 >= 2.12 "
+                "or use numpy 1.x");
+    }
+#endif
+
+    m.doc() =
+        "Closed-form photogrammetric orientation (cv::resection), with the calling convention of "
+        "OpenCV's Python bindings (cv2.resection).";
+    m.attr("__version__") = RESECTION_VERSION;
+
+    // resection.error: carries code, msg, err, func, file, line like cv2.error; derives from
+    // cv2.error when cv2 was imported before resection (cv2 is not imported here: it takes ~1 s).
+    py::object base = py::reinterpret_borrow<py::object>(PyExc_Exception);
+    py::dict modules = py::module_::import("sys").attr("modules");
+    if (modules.contains("cv2") && py::hasattr(modules["cv2"], "error"))
+        base = modules["cv2"].attr("error");
+    g_error = PyErr_NewExceptionWithDoc(
+        "resection.error",
+        "OpenCV error (cv::Exception) raised by a resection function: str() is OpenCV's message "
+        "(e.what()); attributes code, msg, err, func, file, line as in cv2.error. A subclass of "
+        "cv2.error when cv2 was imported before resection.",
+        base.ptr(), nullptr);
+    if (!g_error)
+        throw py::error_already_set();
+    for (const char* a : {"file", "func", "msg", "err"})
+        PyObject_SetAttrString(g_error, a, py::str("").ptr());
+    PyObject_SetAttrString(g_error, "line", py::int_(-1).ptr());
+    PyObject_SetAttrString(g_error, "code", py::int_(0).ptr());
+    m.attr("error") = py::reinterpret_borrow<py::object>(g_error);
+
+    // enums: module-level ints, as cv2 names them
+    for (const auto& e : kApiEnumValues)
+        m.attr(e.name) = py::int_(e.value);
+
+    // structs
+    py::class_<rs::ExteriorOrientation> eo(m, "ExteriorOrientation");
+    bindStruct(m, eo, "ExteriorOrientation")
+        .vec("station", &rs::ExteriorOrientation::station)
+        .matx("R", &rs::ExteriorOrientation::R)
+        .vec("pope", &rs::ExteriorOrientation::pope)
+        .dbl("n", &rs::ExteriorOrientation::n)
+        .dbl("fourthPointError", &rs::ExteriorOrientation::fourthPointError)
+        .finish("ExteriorOrientation");
+
+    py::class_<rs::RansacParams> rp(m, "RansacParams");
+    bindStruct(m, rp, "RansacParams")
+        .dbl("threshold", &rs::RansacParams::threshold)
+        .dbl("confidence", &rs::RansacParams::confidence)
+        .i32("maxIterations", &rs::RansacParams::maxIterations)
+        .i64("seed", &rs::RansacParams::seed)
+        .i32("score", &rs::RansacParams::score)
+        .boolean("localOptimization", &rs::RansacParams::localOptimization)
+        .boolean("refine", &rs::RansacParams::refine)
+        .boolean("fourthPointCheck", &rs::RansacParams::fourthPointCheck)
+        .finish("RansacParams");
+
+    py::class_<rs::RansacReport> rr(m, "RansacReport");
+    bindStruct(m, rr, "RansacReport")
+        .i32("iterations", &rs::RansacReport::iterations)
+        .i32("degenerateSamples", &rs::RansacReport::degenerateSamples)
+        .i32("modelsScored", &rs::RansacReport::modelsScored)
+        .i32("localOptimizations", &rs::RansacReport::localOptimizations)
+        .i32("inlierCount", &rs::RansacReport::inlierCount)
+        .dbl("rmsError", &rs::RansacReport::rmsError)
+        .boolean("success", &rs::RansacReport::success)
+        .finish("RansacReport");
+
+    py::class_<rs::RelativeOrientationParams> rop(m, "RelativeOrientationParams");
+    bindStruct(m, rop, "RelativeOrientationParams")
+        .dbl("yParallaxThreshold", &rs::RelativeOrientationParams::yParallaxThreshold)
+        .boolean("hartleyNormalization", &rs::RelativeOrientationParams::hartleyNormalization)
+        .boolean("svd", &rs::RelativeOrientationParams::svd)
+        .i32("residual", &rs::RelativeOrientationParams::residual)
+        .i32("selection", &rs::RelativeOrientationParams::selection)
+        .boolean("refine", &rs::RelativeOrientationParams::refine)
+        .i32("maxIterations", &rs::RelativeOrientationParams::maxIterations)
+        .dbl("consistencyTolerance", &rs::RelativeOrientationParams::consistencyTolerance)
+        .finish("RelativeOrientationParams");
+
+    py::class_<rs::RelativeOrientation> ro(m, "RelativeOrientation");
+    bindStruct(m, ro, "RelativeOrientation")
+        .dbl("phi1", &rs::RelativeOrientation::phi1)
+        .dbl("kappa1", &rs::RelativeOrientation::kappa1)
+        .dbl("omega2", &rs::RelativeOrientation::omega2)
+        .dbl("phi2", &rs::RelativeOrientation::phi2)
+        .dbl("kappa2", &rs::RelativeOrientation::kappa2)
+        .matx("m", &rs::RelativeOrientation::m)
+        .matx("n", &rs::RelativeOrientation::n)
+        .vec("baseDirection", &rs::RelativeOrientation::baseDirection)
+        .dbl("yParallaxRms", &rs::RelativeOrientation::yParallaxRms)
+        .dbl("rmsError", &rs::RelativeOrientation::rmsError)
+        .i32("candidates", &rs::RelativeOrientation::candidates)
+        .i32("eigenvectorIndex", &rs::RelativeOrientation::eigenvectorIndex)
+        .dbl("eigenvalue", &rs::RelativeOrientation::eigenvalue)
+        .i32("rankDeficiency", &rs::RelativeOrientation::rankDeficiency)
+        .i32("pointsInFront", &rs::RelativeOrientation::pointsInFront)
+        .vecd("approximation", &rs::RelativeOrientation::approximation)
+        .finish("RelativeOrientation");
+
+    py::class_<rs::RelativeOrientationReport> ror(m, "RelativeOrientationReport");
+    bindStruct(m, ror, "RelativeOrientationReport")
+        .vecd("eigenvalues", &rs::RelativeOrientationReport::eigenvalues)
+        .dbl("threshold", &rs::RelativeOrientationReport::threshold)
+        .structs("approximations", &rs::RelativeOrientationReport::approximations)
+        .veci("approximationSolution", &rs::RelativeOrientationReport::approximationSolution)
+        .finish("RelativeOrientationReport");
+
+    if (std::size(kApiStructs) != 6)
+        throw std::logic_error("resection: the headers declare structs the bindings do not wrap");
+
+    // functions: every one of the headers must have an implementation per overload
+    auto impls = functionImpls();
+    for (const auto& f : kApiFunctions)
+    {
+        auto it = impls.find(f.name);
+        if (it == impls.end() || it->second.size() != f.variants.size())
+            throw std::logic_error(std::string("resection: no binding for every overload of ") +
+                                   f.name);
+        const ApiFunction* api = &f;
+        std::vector<Impl> fi = it->second;
+        py::cpp_function fn(
+            [api, fi](py::args args, py::kwargs kw) { return dispatch(*api, fi, args, kw); },
+            py::name(f.name), py::scope(m), py::sibling(py::getattr(m, f.name, py::none())), f.doc);
+        fn.attr("__module__") = "resection";
+        m.add_object(f.name, fn);
+        impls.erase(it);
+    }
+    if (!impls.empty())
+        throw std::logic_error("resection: a binding for a function the headers do not declare: " +
+                               impls.begin()->first);
+
+    m.def(
+        "cpp_build_info",
+        []() {
+            py::dict d;
+            d["resection"] = RESECTION_VERSION;
+            d["opencv_compiled"] = CV_VERSION;
+            d["opencv_runtime"] = cv::getVersionString();
+            d["pybind11"] = std::to_string(PYBIND11_VERSION_MAJOR) + "." +
+                            std::to_string(PYBIND11_VERSION_MINOR) + "." +
+                            std::to_string(PYBIND11_VERSION_PATCH);
+            d["numpy_compiled_against"] = "runtime (pybind11 numpy API, no NumPy headers)";
+#if defined(__clang__)
+            d["compiler"] = std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+            d["compiler"] = std::string("gcc ") + __VERSION__;
+#endif
+            return d;
+        },
+        "cpp_build_info() -> dict\n.   Versions the extension was built with and the OpenCV "
+        "library it runs on.");
+    m.attr("cpp_build_info").attr("__module__") = "resection";
+}

@@ -22,32 +22,22 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/resection.hpp>
 
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <iomanip>
 #include <iostream>
-#include <limits>
-#include <sstream>
-#include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "accuracy_common.hpp"
 #include "twin_p4p_scenes.hpp"
 
 namespace {
 
+using namespace resection_accuracy;
 using namespace resection_test;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kFactor = 100.0, kFloor = 1e-6;
+constexpr double kFactor = 100.0;
 constexpr size_t kChunk = 32;
 constexpr int kUnknowns = 20;
 
@@ -163,42 +153,8 @@ struct Row
 {
     std::vector<float> err;  // per point (inf when the call failed)
     std::uint64_t failedCalls = 0;
-    double seconds = 0.0;
-    std::uint64_t calls = 0;
+    Timing time;
 };
-
-double quantile(std::vector<float> v, double q)
-{
-    if (v.empty())
-        return kNaN;
-    std::sort(v.begin(), v.end());
-    const size_t k =
-        std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
-    return static_cast<double>(v[k]);
-}
-
-std::string fmtG(double v)
-{
-    if (std::isnan(v))
-        return "nan";
-    if (std::isinf(v))
-        return "inf";
-    std::ostringstream os;
-    os << std::setprecision(3) << std::scientific << v;
-    std::string s = os.str();
-    const size_t e = s.find('e');
-    std::string ex = s.substr(e + 2);
-    while (ex.size() > 1 && ex[0] == '0')
-        ex = ex.substr(1);
-    return s.substr(0, e) + "e" + (s[e + 1] == '-' ? "-" : "") + ex;
-}
-
-std::string fmtFixed(double v, int d)
-{
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(d) << v;
-    return os.str();
-}
 
 std::vector<Row> runSet(TwinGeometry geometry, double sigma, const std::vector<SolverDef>& defs,
                         size_t count, std::uint64_t seed, int threads, double& meanF)
@@ -209,82 +165,48 @@ std::vector<Row> runSet(TwinGeometry geometry, double sigma, const std::vector<S
         r.err.assign(count * kUnknowns, 0.0f);
     std::vector<std::vector<std::uint8_t>> failed(S, std::vector<std::uint8_t>(count, 0));
     std::vector<double> fs(count, 0.0);
-    std::vector<std::vector<Row>> local(static_cast<size_t>(threads), std::vector<Row>(S));
-    const size_t chunks = (count + kChunk - 1) / kChunk;
-    std::atomic<size_t> next{0};
-    std::vector<std::string> errors(static_cast<size_t>(threads));
-    const auto worker = [&](size_t tid) {
-        try
+    ThreadTimings timings(threads, S);
+    forEachChunk(count, kChunk, threads, [&](size_t tid, ChunkQueue& queue) {
+        std::vector<Input> inputs(kChunk);
+        std::vector<Out> outs(kChunk * S);
+        TwinSceneOptions o;
+        o.unknowns = kUnknowns;
+        o.noise = sigma;
+        for (Chunk ch; queue.pop(ch);)
         {
-            std::vector<Input> inputs(kChunk);
-            std::vector<Out> outs(kChunk * S);
-            TwinSceneOptions o;
-            o.unknowns = kUnknowns;
-            o.noise = sigma;
-            for (;;)
+            const size_t begin = ch.begin, m = ch.size;
+            for (size_t j = 0; j < m; ++j)
             {
-                const size_t c = next.fetch_add(1);
-                if (c >= chunks)
-                    break;
-                const size_t begin = c * kChunk, end = std::min(count, begin + kChunk),
-                             m = end - begin;
-                for (size_t j = 0; j < m; ++j)
+                Input& in = inputs[j];
+                in.scene = makeTwinScene(geometry, seed, begin + j, o);
+                in.known = knownPointsCv(in.scene);
+                for (int k = 0; k < 2; ++k)
                 {
-                    Input& in = inputs[j];
-                    in.scene = makeTwinScene(geometry, seed, begin + j, o);
-                    in.known = knownPointsCv(in.scene);
-                    for (int k = 0; k < 2; ++k)
-                    {
-                        in.knownPx[k] = observationsCv(in.scene, k, true);
-                        in.px[k] = observationsCv(in.scene, k, false);
-                        in.K[k] = cameraMatrixCv(in.scene, k);
-                        in.Ptrue[k] =
-                            projectionMatrixCv(in.scene.K[k], in.scene.R[k], in.scene.t(k));
-                    }
-                    fs[begin + j] = 0.5 * (in.scene.K[0](0, 0) + in.scene.K[1](0, 0));
+                    in.knownPx[k] = observationsCv(in.scene, k, true);
+                    in.px[k] = observationsCv(in.scene, k, false);
+                    in.K[k] = cameraMatrixCv(in.scene, k);
+                    in.Ptrue[k] = projectionMatrixCv(in.scene.K[k], in.scene.R[k], in.scene.t(k));
                 }
-                for (size_t r = 0; r < S; ++r)
-                {
-                    const size_t s = (c + r) % S;
-                    const auto t0 = std::chrono::steady_clock::now();
-                    for (size_t j = 0; j < m; ++j)
-                    {
-                        outs[s * kChunk + j].ok = false;
-                        defs[s].solve(inputs[j], outs[s * kChunk + j]);
-                    }
-                    const auto t1 = std::chrono::steady_clock::now();
-                    local[tid][s].seconds += std::chrono::duration<double>(t1 - t0).count();
-                    local[tid][s].calls += m;
-                }
-                for (size_t j = 0; j < m; ++j)
-                    for (size_t s = 0; s < S; ++s)
-                    {
-                        const Out& out = outs[s * kChunk + j];
-                        const TwinScene& sc = inputs[j].scene;
-                        failed[s][begin + j] = out.ok ? 0 : 1;
-                        for (int k = 0; k < kUnknowns; ++k)
-                            rows[s].err[(begin + j) * kUnknowns + static_cast<size_t>(k)] =
-                                out.ok ? static_cast<float>(
-                                             (out.X.col(k) - sc.unknown.col(k)).norm() / sc.scale)
-                                       : static_cast<float>(kInf);
-                    }
+                fs[begin + j] = 0.5 * (in.scene.K[0](0, 0) + in.scene.K[1](0, 0));
             }
+            solveInTurn(ch, timings, tid, [&](size_t s, size_t j) {
+                outs[s * kChunk + j].ok = false;
+                defs[s].solve(inputs[j], outs[s * kChunk + j]);
+            });
+            for (size_t j = 0; j < m; ++j)
+                for (size_t s = 0; s < S; ++s)
+                {
+                    const Out& out = outs[s * kChunk + j];
+                    const TwinScene& sc = inputs[j].scene;
+                    failed[s][begin + j] = out.ok ? 0 : 1;
+                    for (int k = 0; k < kUnknowns; ++k)
+                        rows[s].err[(begin + j) * kUnknowns + static_cast<size_t>(k)] =
+                            out.ok ? static_cast<float>((out.X.col(k) - sc.unknown.col(k)).norm() /
+                                                        sc.scale)
+                                   : static_cast<float>(kInf);
+                }
         }
-        catch (const std::exception& e)
-        {
-            errors[tid] = e.what();
-            next.store(chunks);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker, static_cast<size_t>(t));
-    worker(0);
-    for (auto& t : pool)
-        t.join();
-    for (const auto& e : errors)
-        if (!e.empty())
-            throw std::runtime_error(e);
+    });
     double fsum = 0.0;
     for (double f : fs)
         fsum += f;
@@ -293,58 +215,22 @@ std::vector<Row> runSet(TwinGeometry geometry, double sigma, const std::vector<S
     {
         for (size_t i = 0; i < count; ++i)
             rows[s].failedCalls += failed[s][i];
-        for (int t = 0; t < threads; ++t)
-        {
-            rows[s].seconds += local[static_cast<size_t>(t)][s].seconds;
-            rows[s].calls += local[static_cast<size_t>(t)][s].calls;
-        }
+        rows[s].time = timings.total(s);
     }
     return rows;
 }
 
 int run(int argc, char** argv)
 {
-    std::string outDir = ".";
-    size_t scenes = 2000;
-    int threads = 1;
-    std::uint64_t seed = 19970101u;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw std::invalid_argument("missing value after " + a);
-            return argv[++i];
-        };
-        if (a == "--out")
-            outDir = value();
-        else if (a == "--scenes")
-        {
-            const long long v = std::atoll(value().c_str());
-            if (v <= 0 || v > 10000000)
-                throw std::invalid_argument("bad --scenes");
-            scenes = static_cast<size_t>(v);
-        }
-        else if (a == "--threads")
-        {
-            threads = std::atoi(value().c_str());
-            if (threads < 1 || threads > 64)
-                throw std::invalid_argument("bad --threads");
-        }
-        else if (a == "--seed")
-            seed = std::strtoull(value().c_str(), nullptr, 10);
-        else if (a == "--smoke")
-            scenes = 20;
-        else
-            throw std::invalid_argument("unknown argument " + a +
-                                        " (usage: accuracy_intersection [--out DIR] [--scenes N] "
-                                        "[--threads T] [--seed S] [--smoke])");
-    }
+    CommonOptions opt;
+    opt.seed = 19970101u;
+    const size_t scenes =
+        parseSetCommandLine(argc, argv, "accuracy_intersection", "--scenes", 2000, 20, opt);
+    const int threads = opt.threads;
+    const std::uint64_t seed = opt.seed;
     const std::vector<SolverDef> defs = solvers();
-    std::ofstream csv(outDir + "/intersection_accuracy.csv"),
-        md(outDir + "/intersection_tables.md");
-    if (!csv || !md)
-        throw std::runtime_error("cannot write into " + outDir);
+    std::ofstream csv = openOutput(opt.out, "intersection_accuracy.csv"),
+                  md = openOutput(opt.out, "intersection_tables.md");
     csv << "geometry,noise_px,method,scenes,points,tolerance,success_rate,median_err_rel,"
            "p99_err_rel,failed_calls,us_per_call,time_ratio_vs_resect_triangulate\n";
     md << "### Intersection (" << scenes << " scenes of " << kUnknowns
@@ -352,18 +238,15 @@ int run(int argc, char** argv)
        << "| geometry | noise px | method | success % | median error (rel) | p99 error (rel) |"
           " failed calls | us/call | time vs resect + triangulate |\n"
        << "|---|---:|---|---:|---:|---:|---:|---:|---:|\n";
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     for (TwinGeometry g : {TwinGeometry::CloseRange, TwinGeometry::Aerial})
         for (double sigma : {0.0, 0.5, 1.0})
         {
             double meanF = 1.0;
             std::vector<Row> rows = runSet(g, sigma, defs, scenes, seed, threads, meanF);
-            size_t ref = 0;
-            for (size_t s = 0; s < defs.size(); ++s)
-                if (defs[s].key == "cv_resect_triangulate")
-                    ref = s;
-            const double refNs = 1e9 * rows[ref].seconds / static_cast<double>(rows[ref].calls);
-            const double tau = kFloor + kFactor * sigma / meanF;
+            const size_t ref = indexOfKey(defs, "cv_resect_triangulate");
+            const double refNs = ref < rows.size() ? rows[ref].time.nsPerCall() : kNaN;
+            const double tau = tolerance(sigma, meanF, kFactor);
             for (size_t s = 0; s < defs.size(); ++s)
             {
                 const Row& r = rows[s];
@@ -371,7 +254,7 @@ int run(int argc, char** argv)
                 for (float e : r.err)
                     ok += e < tau ? 1u : 0u;
                 const double n = static_cast<double>(r.err.size());
-                const double ns = 1e9 * r.seconds / static_cast<double>(r.calls);
+                const double ns = r.time.nsPerCall();
                 const double med = quantile(r.err, 0.5), p99 = quantile(r.err, 0.99);
                 csv << twinGeometryName(g) << "," << sigma << "," << defs[s].key << "," << scenes
                     << "," << r.err.size() << "," << fmtG(tau) << "," << ok / n << "," << fmtG(med)
@@ -385,9 +268,7 @@ int run(int argc, char** argv)
             csv.flush();
             std::cerr << twinGeometryName(g) << " sigma=" << sigma << " done\n";
         }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    md << "\n(" << fmtFixed(seconds, 1) << " s, " << threads << " thread(s), seed " << seed
+    md << "\n(" << fmtFixed(watch.seconds(), 1) << " s, " << threads << " thread(s), seed " << seed
        << "; success: error / scale < 1e-6 + " << kFactor << " sigma / f)\n\n";
     return 0;
 }
@@ -396,13 +277,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "accuracy_intersection: " << e.what() << "\n";
-        return 2;
-    }
+    return guardedMain("accuracy_intersection", [&] { return run(argc, argv); });
 }

@@ -49,12 +49,8 @@
 #endif
 
 #include <algorithm>
-#include <array>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -62,7 +58,6 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -70,17 +65,16 @@
 #include <thread>
 #include <vector>
 
+#include "accuracy_common.hpp"
 #include "p3p_instances.hpp"
 #include "zeng_wang_p3p_core.hpp"
 
 namespace {
 
+using namespace resection_accuracy;
 using namespace resection_test;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kStrictTolerance = 1e-9;  // noise-free sets: a correct solver lands ~1e-12
-constexpr double kBaseTolerance = 1e-6;    // noise-free tolerance (test_p3p_random.cpp)
 constexpr double kSpuriousPx = 0.01;       // reprojection of points 1-3 beyond this: not a solution
 constexpr size_t kChunk = 256;             // instances per timed chunk
 constexpr int kMaxPoses = 8;               // stored per call (P3P returns at most 4)
@@ -340,24 +334,16 @@ struct Counts
     std::uint64_t instances = 0, found = 0, strict = 0, solutions = 0, spurious = 0,
                   spuriousBehind = 0, withSpurious = 0, noSolution = 0, threw = 0, fourthPick = 0,
                   moreThan4 = 0;
-    double seconds = 0.0;
-    std::uint64_t calls = 0;
+    Timing time;  // of the solver calls (summed by ThreadTimings, not by merge)
 
+    /// @brief Adds the counts (not the time) of another thread.
     void merge(const Counts& o)
     {
-        instances += o.instances;
-        found += o.found;
-        strict += o.strict;
-        solutions += o.solutions;
-        spurious += o.spurious;
-        spuriousBehind += o.spuriousBehind;
-        withSpurious += o.withSpurious;
-        noSolution += o.noSolution;
-        threw += o.threw;
-        fourthPick += o.fourthPick;
-        moreThan4 += o.moreThan4;
-        seconds += o.seconds;
-        calls += o.calls;
+        for (std::uint64_t Counts::*m :
+             {&Counts::instances, &Counts::found, &Counts::strict, &Counts::solutions,
+              &Counts::spurious, &Counts::spuriousBehind, &Counts::withSpurious,
+              &Counts::noSolution, &Counts::threw, &Counts::fourthPick, &Counts::moreThan4})
+            this->*m += o.*m;
     }
 };
 
@@ -383,11 +369,6 @@ struct SetResult
     double tolerance = 0.0;
     std::vector<SolverResult> solver;
 };
-
-double toleranceFor(double sigma, double f, double kTau)
-{
-    return kBaseTolerance + kTau * sigma / f;
-}
 
 void evaluate(const Input& in, const Raw& raw, Decode decode, double tau, bool noiseFree, Counts& c,
               float& rot, float& trans, float& best)
@@ -458,91 +439,54 @@ SetResult runSet(const SetSpec& spec, const std::vector<SolverDef>& defs, std::u
         s.trans.assign(spec.count, 0.0f);
         s.best.assign(spec.count, 0.0f);
     }
-    const size_t chunks = (spec.count + kChunk - 1) / kChunk;
-    std::atomic<size_t> next{0};
     std::vector<std::vector<Counts>> perThread(static_cast<size_t>(threads),
                                                std::vector<Counts>(S));
+    ThreadTimings timings(threads, S);
     std::vector<double> tolerances(spec.count, 0.0);
-    std::vector<std::string> errors(static_cast<size_t>(threads));
 
-    const auto worker = [&](size_t tid) {
-        try
+    const auto worker = [&](size_t tid, ChunkQueue& queue) {
+        std::vector<Input> inputs(kChunk);
+        std::vector<Raw> raws(kChunk * S);
+        Workspace ws;
+        for (Chunk ch; queue.pop(ch);)
         {
-            std::vector<Input> inputs(kChunk);
-            std::vector<Raw> raws(kChunk * S);
-            Workspace ws;
-            for (;;)
+            const size_t begin = ch.begin, m = ch.size;
+            for (size_t j = 0; j < m; ++j)
+                prepare(inputs[j], spec.source(begin + j), spec.sigma, seed);
+            solveInTurn(ch, timings, tid, [&](size_t s, size_t j) {
+                Raw& raw = raws[s * kChunk + j];
+                raw.count = 0;
+                raw.threw = false;
+                defs[s].solve(inputs[j], raw, ws);
+            });
+            for (size_t j = 0; j < m; ++j)
             {
-                const size_t c = next.fetch_add(1);
-                if (c >= chunks)
-                    break;
-                const size_t begin = c * kChunk, end = std::min(spec.count, begin + kChunk);
-                const size_t m = end - begin;
-                for (size_t j = 0; j < m; ++j)
-                    prepare(inputs[j], spec.source(begin + j), spec.sigma, seed);
-                for (size_t r = 0; r < S; ++r)
+                const Input& in = inputs[j];
+                const double tau = tolerance(spec.sigma, in.truth.K(0, 0), kTau);
+                tolerances[begin + j] = tau;
+                for (size_t s = 0; s < S; ++s)
                 {
-                    const size_t s = (c + r) % S;  // rotate the order of the solvers per chunk
-                    const auto t0 = std::chrono::steady_clock::now();
-                    for (size_t j = 0; j < m; ++j)
-                    {
-                        Raw& raw = raws[s * kChunk + j];
-                        raw.count = 0;
-                        raw.threw = false;
-                        defs[s].solve(inputs[j], raw, ws);
-                    }
-                    const auto t1 = std::chrono::steady_clock::now();
-                    perThread[tid][s].seconds += std::chrono::duration<double>(t1 - t0).count();
-                    perThread[tid][s].calls += m;
-                }
-                for (size_t j = 0; j < m; ++j)
-                {
-                    const Input& in = inputs[j];
-                    const double tau = toleranceFor(spec.sigma, in.truth.K(0, 0), kTau);
-                    tolerances[begin + j] = tau;
-                    for (size_t s = 0; s < S; ++s)
-                    {
-                        SolverResult& sr = result.solver[s];
-                        evaluate(in, raws[s * kChunk + j], defs[s].decode, tau, spec.sigma == 0.0,
-                                 perThread[tid][s], sr.rot[begin + j], sr.trans[begin + j],
-                                 sr.best[begin + j]);
-                    }
+                    SolverResult& sr = result.solver[s];
+                    evaluate(in, raws[s * kChunk + j], defs[s].decode, tau, spec.sigma == 0.0,
+                             perThread[tid][s], sr.rot[begin + j], sr.trans[begin + j],
+                             sr.best[begin + j]);
                 }
             }
         }
-        catch (const std::exception& e)
-        {
-            errors[tid] = e.what();
-            next.store(chunks);
-        }
     };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker, static_cast<size_t>(t));
-    worker(0);
-    for (auto& t : pool)
-        t.join();
-    for (const auto& e : errors)
-        if (!e.empty())
-            throw std::runtime_error("set " + spec.family + ": " + e);
+    forEachChunk(spec.count, kChunk, threads, worker, "set " + spec.family + ": ");
     for (size_t s = 0; s < S; ++s)
+    {
         for (int t = 0; t < threads; ++t)
             result.solver[s].counts.merge(perThread[static_cast<size_t>(t)][s]);
+        result.solver[s].counts.time = timings.total(s);
+    }
     // One tolerance per set when f is the same for every instance (every family has fixed K).
     result.tolerance = spec.count ? tolerances[0] : 0.0;
     return result;
 }
 
 // ---- statistics and output -----------------------------------------------------------------------
-
-double quantile(const std::vector<float>& sorted, double q)
-{
-    if (sorted.empty())
-        return kNaN;
-    const double pos = q * static_cast<double>(sorted.size() - 1);
-    const size_t k = std::min(sorted.size() - 1, static_cast<size_t>(pos + 0.5));
-    return static_cast<double>(sorted[k]);
-}
 
 struct Summary
 {
@@ -555,31 +499,8 @@ Summary summarise(SolverResult& r)
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
     std::sort(c.begin(), c.end());
-    return {quantile(a, 0.5),  quantile(a, 0.99), quantile(b, 0.5),
-            quantile(b, 0.99), quantile(c, 0.5),  quantile(c, 0.99)};
-}
-
-std::string fmtG(double v, int digits = 2)
-{
-    if (std::isnan(v))
-        return "nan";
-    if (std::isinf(v))
-        return v > 0 ? "inf" : "-inf";
-    std::ostringstream os;
-    os << std::setprecision(digits + 1) << std::scientific << v;
-    // 1.23e-05 -> 1.23e-5
-    std::string s = os.str();
-    const size_t e = s.find('e');
-    if (e != std::string::npos)
-    {
-        std::string mant = s.substr(0, e), ex = s.substr(e + 1);
-        const char sign = ex[0];
-        ex = ex.substr(1);
-        while (ex.size() > 1 && ex[0] == '0')
-            ex = ex.substr(1);
-        s = mant + "e" + (sign == '-' ? "-" : "") + ex;
-    }
-    return s;
+    return {quantileSorted(a, 0.5),  quantileSorted(a, 0.99), quantileSorted(b, 0.5),
+            quantileSorted(b, 0.99), quantileSorted(c, 0.5),  quantileSorted(c, 0.99)};
 }
 
 std::string fmtPct(std::uint64_t num, std::uint64_t den, int digits = 3)
@@ -589,13 +510,6 @@ std::string fmtPct(std::uint64_t num, std::uint64_t den, int digits = 3)
     std::ostringstream os;
     os << std::fixed << std::setprecision(digits)
        << 100.0 * static_cast<double>(num) / static_cast<double>(den);
-    return os.str();
-}
-
-std::string fmtFixed(double v, int digits)
-{
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(digits) << v;
     return os.str();
 }
 
@@ -615,14 +529,8 @@ void writeSet(SetResult& r, const std::vector<SolverDef>& defs, Outputs& out, bo
               bool cdf)
 {
     const size_t S = defs.size();
-    size_t ref = S;
-    for (size_t s = 0; s < S; ++s)
-        if (defs[s].key == "cv_P3P")
-            ref = s;
-    const double refNs =
-        ref < S && r.solver[ref].counts.calls
-            ? 1e9 * r.solver[ref].counts.seconds / static_cast<double>(r.solver[ref].counts.calls)
-            : kNaN;
+    const size_t ref = indexOfKey(defs, "cv_P3P");
+    const double refNs = ref < S ? r.solver[ref].counts.time.nsPerCall() : kNaN;
     const bool noiseFree = r.spec.sigma == 0.0;
     if (markdownTable)
     {
@@ -641,7 +549,7 @@ void writeSet(SetResult& r, const std::vector<SolverDef>& defs, Outputs& out, bo
         SolverResult& sr = r.solver[s];
         const Counts& c = sr.counts;
         const Summary q = summarise(sr);
-        const double ns = c.calls ? 1e9 * c.seconds / static_cast<double>(c.calls) : kNaN;
+        const double ns = c.time.nsPerCall();
         const double ratio = ns / refNs;
         const double inst = static_cast<double>(c.instances);
         out.csv << r.spec.group << "," << r.spec.family << "," << r.spec.sigma << ","
@@ -686,8 +594,8 @@ void writeSet(SetResult& r, const std::vector<SolverDef>& defs, Outputs& out, bo
                 qs.push_back(extra);
             for (double qq : qs)
                 out.cdf << r.spec.family << "," << r.spec.sigma << "," << defs[s].key << "," << qq
-                        << "," << fmtG(quantile(a, qq), 4) << "," << fmtG(quantile(b, qq), 4)
-                        << "\n";
+                        << "," << fmtG(quantileSorted(a, qq), 4) << ","
+                        << fmtG(quantileSorted(b, qq), 4) << "\n";
         }
     }
     out.csv.flush();
@@ -729,14 +637,13 @@ void writeCylinderTable(std::vector<SetResult>& rows, const std::vector<SolverDe
 
 // ---- command line ---------------------------------------------------------------------------------
 
-struct Config
+struct Config : CommonOptions
 {
-    std::string out = ".";
     size_t instances = 1000000, familyInstances = 100000, cylinderInstances = 20000;
     std::vector<double> noise = {0.0, 0.5, 1.0};
-    int threads = 1;
-    std::uint64_t seed = 20240611u;  // the seed of test_p3p_random.cpp
     double kTau = 100.0;
+
+    Config() { seed = 20240611u; }  // the seed of test_p3p_random.cpp
 };
 
 std::vector<double> parseList(const std::string& s)
@@ -757,43 +664,27 @@ std::vector<double> parseList(const std::string& s)
     return v;
 }
 
-size_t parseCount(const std::string& s, const char* what)
-{
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0' || v == 0 || v > 100000000ull)
-        throw std::invalid_argument(std::string("bad ") + what + " '" + s + "'");
-    return static_cast<size_t>(v);
-}
+constexpr unsigned long long kMaxInstances = 100000000ull;
 
 Config parse(int argc, char** argv)
 {
     Config c;
-    for (int i = 1; i < argc; ++i)
+    for (ArgReader args(argc, argv); args.next();)
     {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw std::invalid_argument("missing value after " + a);
-            return argv[++i];
-        };
-        if (a == "--out")
-            c.out = value();
-        else if (a == "--instances")
-            c.instances = parseCount(value(), "--instances");
+        const std::string& a = args.flag();
+        if (c.parse(args))
+            continue;
+        if (a == "--instances")
+            c.instances = parseCount(args.value(), "--instances", kMaxInstances);
         else if (a == "--family-instances")
-            c.familyInstances = parseCount(value(), "--family-instances");
+            c.familyInstances = parseCount(args.value(), "--family-instances", kMaxInstances);
         else if (a == "--cylinder-instances")
-            c.cylinderInstances = parseCount(value(), "--cylinder-instances");
+            c.cylinderInstances = parseCount(args.value(), "--cylinder-instances", kMaxInstances);
         else if (a == "--noise")
-            c.noise = parseList(value());
-        else if (a == "--threads")
-            c.threads = static_cast<int>(parseCount(value(), "--threads"));
-        else if (a == "--seed")
-            c.seed = std::strtoull(value().c_str(), nullptr, 10);
+            c.noise = parseList(args.value());
         else if (a == "--ktau")
         {
-            c.kTau = std::strtod(value().c_str(), nullptr);
+            c.kTau = std::strtod(args.value().c_str(), nullptr);
             if (!(c.kTau >= 0.0) || !std::isfinite(c.kTau))
                 throw std::invalid_argument("bad --ktau");
         }
@@ -814,8 +705,6 @@ Config parse(int argc, char** argv)
         else
             throw std::invalid_argument("unknown argument " + a);
     }
-    if (c.threads > 64)
-        throw std::invalid_argument("--threads at most 64");
     return c;
 }
 
@@ -846,18 +735,13 @@ int run(const Config& cfg)
 {
     const std::vector<SolverDef> defs = solvers();
     Outputs out;
-    const auto open = [&](std::ofstream& f, const std::string& name) {
-        f.open(cfg.out + "/" + name);
-        if (!f)
-            throw std::runtime_error("cannot write " + cfg.out + "/" + name);
-    };
-    open(out.csv, "p3p_accuracy.csv");
-    open(out.md, "p3p_tables.md");
-    open(out.cdf, "p3p_cdf.csv");
+    out.csv = openOutput(cfg.out, "p3p_accuracy.csv");
+    out.md = openOutput(cfg.out, "p3p_tables.md");
+    out.cdf = openOutput(cfg.out, "p3p_cdf.csv");
     out.csv << kCsvHeader << "\n";
     out.cdf << "family,noise_px,solver,quantile,rot_rad,trans_rel\n";
 
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const std::string started = utcNow();
     const std::uint64_t seed = cfg.seed;
 
@@ -933,8 +817,7 @@ int run(const Config& cfg)
     for (double sigma : cylNoise)
         writeCylinderTable(cylRows, defs, sigma, out);
 
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = watch.seconds();
     std::ofstream meta(cfg.out + "/p3p_run.txt");
     meta << "started: " << started << "\nwall time: " << fmtFixed(seconds, 1)
          << " s\nthreads: " << cfg.threads
@@ -954,13 +837,5 @@ int run(const Config& cfg)
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        return run(parse(argc, argv));
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "accuracy_p3p: " << e.what() << "\n";
-        return 2;
-    }
+    return guardedMain("accuracy_p3p", [&] { return run(parse(argc, argv)); });
 }

@@ -34,32 +34,24 @@
 #endif
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <fstream>
 #include <functional>
-#include <iomanip>
 #include <iostream>
-#include <limits>
-#include <sstream>
-#include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "accuracy_common.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {
 
+using namespace resection_accuracy;
 using namespace resection_test;
 using namespace resection_test::stereo;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kRotFactor = 50.0, kBaseFactor = 200.0, kFloor = 1e-6;
+constexpr double kRotFactor = 50.0, kBaseFactor = 200.0;
 constexpr size_t kChunk = 32;
 
 struct Pose
@@ -181,42 +173,8 @@ struct Row
 {
     std::uint64_t pairs = 0, found = 0, anyFound = 0, noPose = 0;
     std::vector<float> rot, base;
-    double seconds = 0.0;
-    std::uint64_t calls = 0;
+    Timing time;
 };
-
-double quantile(std::vector<float> v, double q)
-{
-    if (v.empty())
-        return kNaN;
-    std::sort(v.begin(), v.end());
-    const size_t k =
-        std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
-    return static_cast<double>(v[k]);
-}
-
-std::string fmtG(double v)
-{
-    if (std::isnan(v))
-        return "nan";
-    if (std::isinf(v))
-        return "inf";
-    std::ostringstream os;
-    os << std::setprecision(3) << std::scientific << v;
-    std::string s = os.str();
-    const size_t e = s.find('e');
-    std::string ex = s.substr(e + 2);
-    while (ex.size() > 1 && ex[0] == '0')
-        ex = ex.substr(1);
-    return s.substr(0, e) + "e" + (s[e + 1] == '-' ? "-" : "") + ex;
-}
-
-std::string fmtFixed(double v, int d)
-{
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(d) << v;
-    return os.str();
-}
 
 std::vector<Row> runSet(const SetSpec& spec, const std::vector<SolverDef>& defs, size_t count,
                         std::uint64_t seed, int threads)
@@ -228,105 +186,72 @@ std::vector<Row> runSet(const SetSpec& spec, const std::vector<SolverDef>& defs,
         r.rot.assign(count, 0.0f);
         r.base.assign(count, 0.0f);
     }
-    std::vector<std::vector<Row>> local(static_cast<size_t>(threads), std::vector<Row>(S));
+    ThreadTimings timings(threads, S);
     std::vector<std::vector<std::uint8_t>> found(S, std::vector<std::uint8_t>(count, 0)),
         anyFound(S, std::vector<std::uint8_t>(count, 0)),
         noPose(S, std::vector<std::uint8_t>(count, 0));
-    const size_t chunks = (count + kChunk - 1) / kChunk;
-    std::atomic<size_t> next{0};
-    std::vector<std::string> errors(static_cast<size_t>(threads));
     const double f = 45.0 / kPixel;
-    const double tauR = kFloor + kRotFactor * spec.sigma / f,
-                 tauB = kFloor + kBaseFactor * spec.sigma / f;
+    const double tauR = tolerance(spec.sigma, f, kRotFactor),
+                 tauB = tolerance(spec.sigma, f, kBaseFactor);
 
-    const auto worker = [&](size_t tid) {
-        try
+    forEachChunk(count, kChunk, threads, [&](size_t tid, ChunkQueue& queue) {
+        std::vector<Input> inputs(kChunk);
+        std::vector<Out> outs(kChunk * S);
+        for (Chunk ch; queue.pop(ch);)
         {
-            std::vector<Input> inputs(kChunk);
-            std::vector<Out> outs(kChunk * S);
-            for (;;)
+            const size_t begin = ch.begin, m = ch.size;
+            PairOptions o;
+            o.scene = spec.scene;
+            o.points = spec.points;
+            o.noisePx = spec.sigma;
+            for (size_t j = 0; j < m; ++j)
             {
-                const size_t c = next.fetch_add(1);
-                if (c >= chunks)
-                    break;
-                const size_t begin = c * kChunk, end = std::min(count, begin + kChunk),
-                             m = end - begin;
-                PairOptions o;
-                o.scene = spec.scene;
-                o.points = spec.points;
-                o.noisePx = spec.sigma;
-                for (size_t j = 0; j < m; ++j)
-                {
-                    Input& in = inputs[j];
-                    in.pair = makePair(o, seed, begin + j);
-                    in.p1 = in.pair.pixels1();
-                    in.p2 = in.pair.pixels2();
-                    in.K = in.pair.K();
+                Input& in = inputs[j];
+                in.pair = makePair(o, seed, begin + j);
+                in.p1 = in.pair.pixels1();
+                in.p2 = in.pair.pixels2();
+                in.K = in.pair.K();
 #ifdef RESECTION_HAVE_OPENGV
-                    const std::vector<Eigen::Vector3d> f1 = in.pair.bearings(1),
-                                                       f2 = in.pair.bearings(2);
-                    in.b1.assign(f1.begin(), f1.end());
-                    in.b2.assign(f2.begin(), f2.end());
+                const std::vector<Eigen::Vector3d> f1 = in.pair.bearings(1),
+                                                   f2 = in.pair.bearings(2);
+                in.b1.assign(f1.begin(), f1.end());
+                in.b2.assign(f2.begin(), f2.end());
 #endif
-                }
-                for (size_t r = 0; r < S; ++r)
-                {
-                    const size_t s = (c + r) % S;
-                    const auto t0 = std::chrono::steady_clock::now();
-                    for (size_t j = 0; j < m; ++j)
-                    {
-                        outs[s * kChunk + j].count = 0;
-                        outs[s * kChunk + j].pose[0].ok = false;
-                        defs[s].solve(inputs[j], outs[s * kChunk + j]);
-                    }
-                    const auto t1 = std::chrono::steady_clock::now();
-                    local[tid][s].seconds += std::chrono::duration<double>(t1 - t0).count();
-                    local[tid][s].calls += m;
-                }
-                for (size_t j = 0; j < m; ++j)
-                    for (size_t s = 0; s < S; ++s)
-                    {
-                        const Out& out = outs[s * kChunk + j];
-                        const size_t i = begin + j;
-                        double rot = kInf, base = kInf;
-                        bool any = false;
-                        for (int k = 0; k < out.count; ++k)
-                        {
-                            const Pose& p = out.pose[k];
-                            if (!p.ok)
-                                continue;
-                            const double er = rotationError(inputs[j].pair, p.R);
-                            const double eb = baseError(inputs[j].pair, p.t);
-                            if (k == 0)
-                            {
-                                rot = er;
-                                base = eb;
-                            }
-                            any = any || (er < tauR && eb < tauB);
-                        }
-                        rows[s].rot[i] = static_cast<float>(rot);
-                        rows[s].base[i] = static_cast<float>(base);
-                        found[s][i] = rot < tauR && base < tauB;
-                        anyFound[s][i] = any;
-                        noPose[s][i] = out.count == 0 || !out.pose[0].ok;
-                    }
             }
+            solveInTurn(ch, timings, tid, [&](size_t s, size_t j) {
+                outs[s * kChunk + j].count = 0;
+                outs[s * kChunk + j].pose[0].ok = false;
+                defs[s].solve(inputs[j], outs[s * kChunk + j]);
+            });
+            for (size_t j = 0; j < m; ++j)
+                for (size_t s = 0; s < S; ++s)
+                {
+                    const Out& out = outs[s * kChunk + j];
+                    const size_t i = begin + j;
+                    double rot = kInf, base = kInf;
+                    bool any = false;
+                    for (int k = 0; k < out.count; ++k)
+                    {
+                        const Pose& p = out.pose[k];
+                        if (!p.ok)
+                            continue;
+                        const double er = rotationError(inputs[j].pair, p.R);
+                        const double eb = baseError(inputs[j].pair, p.t);
+                        if (k == 0)
+                        {
+                            rot = er;
+                            base = eb;
+                        }
+                        any = any || (er < tauR && eb < tauB);
+                    }
+                    rows[s].rot[i] = static_cast<float>(rot);
+                    rows[s].base[i] = static_cast<float>(base);
+                    found[s][i] = rot < tauR && base < tauB;
+                    anyFound[s][i] = any;
+                    noPose[s][i] = out.count == 0 || !out.pose[0].ok;
+                }
         }
-        catch (const std::exception& e)
-        {
-            errors[tid] = e.what();
-            next.store(chunks);
-        }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-        pool.emplace_back(worker, static_cast<size_t>(t));
-    worker(0);
-    for (auto& t : pool)
-        t.join();
-    for (const auto& e : errors)
-        if (!e.empty())
-            throw std::runtime_error(e);
+    });
     for (size_t s = 0; s < S; ++s)
     {
         rows[s].pairs = count;
@@ -336,57 +261,22 @@ std::vector<Row> runSet(const SetSpec& spec, const std::vector<SolverDef>& defs,
             rows[s].anyFound += anyFound[s][i];
             rows[s].noPose += noPose[s][i];
         }
-        for (int t = 0; t < threads; ++t)
-        {
-            rows[s].seconds += local[static_cast<size_t>(t)][s].seconds;
-            rows[s].calls += local[static_cast<size_t>(t)][s].calls;
-        }
+        rows[s].time = timings.total(s);
     }
     return rows;
 }
 
 int run(int argc, char** argv)
 {
-    std::string outDir = ".";
-    size_t pairs = 2000;
-    int threads = 1;
-    std::uint64_t seed = 19930622u;  // the seed of test_relative_orientation.cpp
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string a = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                throw std::invalid_argument("missing value after " + a);
-            return argv[++i];
-        };
-        if (a == "--out")
-            outDir = value();
-        else if (a == "--pairs")
-        {
-            const long long v = std::atoll(value().c_str());
-            if (v <= 0 || v > 10000000)
-                throw std::invalid_argument("bad --pairs");
-            pairs = static_cast<size_t>(v);
-        }
-        else if (a == "--threads")
-        {
-            threads = std::atoi(value().c_str());
-            if (threads < 1 || threads > 64)
-                throw std::invalid_argument("bad --threads");
-        }
-        else if (a == "--seed")
-            seed = std::strtoull(value().c_str(), nullptr, 10);
-        else if (a == "--smoke")
-            pairs = 10;
-        else
-            throw std::invalid_argument("unknown argument " + a +
-                                        " (usage: accuracy_relative [--out DIR] [--pairs N] "
-                                        "[--threads T] [--seed S] [--smoke])");
-    }
+    CommonOptions opt;
+    opt.seed = 19930622u;  // the seed of test_relative_orientation.cpp
+    const size_t pairs =
+        parseSetCommandLine(argc, argv, "accuracy_relative", "--pairs", 2000, 10, opt);
+    const int threads = opt.threads;
+    const std::uint64_t seed = opt.seed;
     const std::vector<SolverDef> defs = solvers();
-    std::ofstream csv(outDir + "/relative_accuracy.csv"), md(outDir + "/relative_tables.md");
-    if (!csv || !md)
-        throw std::runtime_error("cannot write into " + outDir);
+    std::ofstream csv = openOutput(opt.out, "relative_accuracy.csv"),
+                  md = openOutput(opt.out, "relative_tables.md");
     csv << "scene,points,noise_px,solver,pairs,tol_rot_rad,tol_base_rad,success_rate,any_solution_"
            "rate,"
            "median_rot_rad,p99_rot_rad,median_base_rad,p99_base_rad,no_pose,ns_per_call,"
@@ -397,29 +287,26 @@ int run(int argc, char** argv)
           " median base (deg) | p99 base (deg) | no pose | us/call | time vs findEssentialMat |\n"
        << "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     const double deg = 180.0 / M_PI;
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     for (Scene scene : {Scene::Volume, Scene::Flat, Scene::NearPlanar, Scene::Planar})
         for (int points : {8, 12, 50})
             for (double sigma : {0.0, 0.5, 1.0})
             {
                 const SetSpec spec{scene, points, sigma};
                 std::vector<Row> rows = runSet(spec, defs, pairs, seed, threads);
-                size_t ref = 0;
-                for (size_t s = 0; s < defs.size(); ++s)
-                    if (defs[s].key == "cv_essential")
-                        ref = s;
-                const double refNs = 1e9 * rows[ref].seconds / static_cast<double>(rows[ref].calls);
+                const size_t ref = indexOfKey(defs, "cv_essential");
+                const double refNs = ref < rows.size() ? rows[ref].time.nsPerCall() : kNaN;
                 const double f = 45.0 / kPixel;
                 for (size_t s = 0; s < defs.size(); ++s)
                 {
                     const Row& r = rows[s];
-                    const double ns = 1e9 * r.seconds / static_cast<double>(r.calls);
+                    const double ns = r.time.nsPerCall();
                     const double n = static_cast<double>(r.pairs);
                     const double mr = quantile(r.rot, 0.5), pr = quantile(r.rot, 0.99);
                     const double mb = quantile(r.base, 0.5), pb = quantile(r.base, 0.99);
                     csv << sceneName(scene) << "," << points << "," << sigma << "," << defs[s].key
-                        << "," << r.pairs << "," << fmtG(kFloor + kRotFactor * sigma / f) << ","
-                        << fmtG(kFloor + kBaseFactor * sigma / f) << "," << r.found / n << ","
+                        << "," << r.pairs << "," << fmtG(tolerance(sigma, f, kRotFactor)) << ","
+                        << fmtG(tolerance(sigma, f, kBaseFactor)) << "," << r.found / n << ","
                         << r.anyFound / n << "," << fmtG(mr) << "," << fmtG(pr) << "," << fmtG(mb)
                         << "," << fmtG(pb) << "," << r.noPose << "," << fmtFixed(ns, 0) << ","
                         << fmtFixed(ns / refNs, 3) << "\n";
@@ -434,9 +321,7 @@ int run(int argc, char** argv)
                 csv.flush();
                 std::cerr << sceneName(scene) << " N=" << points << " sigma=" << sigma << " done\n";
             }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    md << "\n(" << fmtFixed(seconds, 1) << " s, " << threads << " thread(s), seed " << seed
+    md << "\n(" << fmtFixed(watch.seconds(), 1) << " s, " << threads << " thread(s), seed " << seed
        << ")\n";
     return 0;
 }
@@ -445,13 +330,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    try
-    {
-        return run(argc, argv);
-    }
-    catch (const std::exception& e)
-    {
-        std::cerr << "accuracy_relative: " << e.what() << "\n";
-        return 2;
-    }
+    return guardedMain("accuracy_relative", [&] { return run(argc, argv); });
 }

@@ -50,8 +50,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -184,15 +184,17 @@ void finish(const PnPScene& sc, SolverRun& r)
         r.rotationError = rotationErrorOf(sc, r.rvec);
 }
 
-SolverRun runOurs(const PnPScene& sc, const cv::resection::RansacParams& params)
+// Runs solve(rvec, tvec, inliers) -> ok under the clock, catching cv::Exception, and fills a
+// SolverRun (pose and inliers only when ok).
+template <class Solve>
+SolverRun timedRun(const PnPScene& sc, Solve solve)
 {
     SolverRun r;
     const auto t0 = Clock::now();
     try
     {
         cv::Mat rvec, tvec;
-        r.ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
-                                             rvec, tvec, r.inliers, params, r.report);
+        r.ok = solve(rvec, tvec, r.inliers);
         if (r.ok)
         {
             r.rvec = eigenVector3(rvec);
@@ -206,65 +208,48 @@ SolverRun runOurs(const PnPScene& sc, const cv::resection::RansacParams& params)
     }
     r.ms = msSince(t0);
     finish(sc, r);
+    return r;
+}
+
+SolverRun runOurs(const PnPScene& sc, const cv::resection::RansacParams& params)
+{
+    cv::resection::RansacReport report;
+    SolverRun r = timedRun(sc, [&](cv::Mat& rvec, cv::Mat& tvec, std::vector<int>& inliers) {
+        return cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
+                                             rvec, tvec, inliers, params, report);
+    });
+    r.report = report;
     return r;
 }
 
 SolverRun runOpenCV(const PnPScene& sc, int flags)
 {
-    SolverRun r;
-    const auto t0 = Clock::now();
-    try
-    {
-        cv::Mat rvec, tvec, inliers;
-        r.ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), rvec, tvec,
-                                  false, kMaxIterations, static_cast<float>(kThreshold), kConfidence,
-                                  inliers, flags);
-        if (r.ok)
-        {
-            r.rvec = eigenVector3(rvec);
-            r.tvec = eigenVector3(tvec);
-            r.inliers = indicesFrom(inliers);
-        }
-    }
-    catch (const cv::Exception& e)
-    {
-        r.threw = true;
-        r.what = e.what();
-    }
-    r.ms = msSince(t0);
-    finish(sc, r);
-    return r;
+    return timedRun(sc, [&](cv::Mat& rvec, cv::Mat& tvec, std::vector<int>& inliers) {
+        cv::Mat mask;
+        const bool ok = cv::solvePnPRansac(
+            sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), rvec, tvec, false, kMaxIterations,
+            static_cast<float>(kThreshold), kConfidence, mask, flags);
+        if (ok)
+            inliers = indicesFrom(mask);
+        return ok;
+    });
 }
 
 SolverRun runUsac(const PnPScene& sc)
 {
-    SolverRun r;
-    const auto t0 = Clock::now();
-    try
-    {
+    return timedRun(sc, [&](cv::Mat& rvec, cv::Mat& tvec, std::vector<int>& inliers) {
         cv::UsacParams up;  // its default method (USAC_DEFAULT's components), our settings
         up.threshold = kThreshold;
         up.confidence = kConfidence;
         up.maxIterations = kMaxIterations;
         cv::Mat K = cv::Mat(sc.K).clone();  // an InputOutputArray in this overload
-        cv::Mat rvec, tvec, inliers;
-        r.ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, K, cv::noArray(), rvec, tvec,
-                                  inliers, up);
-        if (r.ok)
-        {
-            r.rvec = eigenVector3(rvec);
-            r.tvec = eigenVector3(tvec);
-            r.inliers = indicesFrom(inliers);
-        }
-    }
-    catch (const cv::Exception& e)
-    {
-        r.threw = true;
-        r.what = e.what();
-    }
-    r.ms = msSince(t0);
-    finish(sc, r);
-    return r;
+        cv::Mat mask;
+        const bool ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, K, cv::noArray(), rvec,
+                                           tvec, mask, up);
+        if (ok)
+            inliers = indicesFrom(mask);
+        return ok;
+    });
 }
 
 // OpenGV: unit bearings of the observed pixels (camera frame), world points; the model is
@@ -288,9 +273,8 @@ std::vector<SolverRun> runOpenGV(const PnPScene& sc)
     opengv::absolute_pose::CentralAbsoluteAdapter adapter(bearings, points);
     const auto t0 = Clock::now();
     auto problem = std::make_shared<Problem>(adapter, Problem::KNEIP, false);  // fixed seed
-    opengv::sac::Ransac<Problem> ransac(kMaxIterations,
-                                        1.0 - std::cos(std::atan(kThreshold / sc.K(0, 0))),
-                                        kConfidence);
+    opengv::sac::Ransac<Problem> ransac(
+        kMaxIterations, 1.0 - std::cos(std::atan(kThreshold / sc.K(0, 0))), kConfidence);
     ransac.sac_model_ = problem;
     const bool ok = ransac.computeModel() && ransac.model_coefficients_.allFinite();
     out[0].ms = msSince(t0);
@@ -323,14 +307,19 @@ struct Peer
 
 std::vector<Peer> peers()
 {
-    return {{{"cv::solvePnPRansac SOLVEPNP_P3P"}, true,
-             [](const PnPScene& s) { return std::vector<SolverRun>{runOpenCV(s, cv::SOLVEPNP_P3P)}; }},
-            {{"cv::solvePnPRansac SOLVEPNP_AP3P"}, true,
-             [](const PnPScene& s) { return std::vector<SolverRun>{runOpenCV(s, cv::SOLVEPNP_AP3P)}; }},
-            {{"cv::solvePnPRansac UsacParams"}, false,
-             [](const PnPScene& s) { return std::vector<SolverRun>{runUsac(s)}; }},
-            {{"opengv sac KNEIP", "opengv sac KNEIP + optimize"}, true,
-             [](const PnPScene& s) { return runOpenGV(s); }}};
+    return {
+        {{"cv::solvePnPRansac SOLVEPNP_P3P"},
+         true,
+         [](const PnPScene& s) { return std::vector<SolverRun>{runOpenCV(s, cv::SOLVEPNP_P3P)}; }},
+        {{"cv::solvePnPRansac SOLVEPNP_AP3P"},
+         true,
+         [](const PnPScene& s) { return std::vector<SolverRun>{runOpenCV(s, cv::SOLVEPNP_AP3P)}; }},
+        {{"cv::solvePnPRansac UsacParams"},
+         false,
+         [](const PnPScene& s) { return std::vector<SolverRun>{runUsac(s)}; }},
+        {{"opengv sac KNEIP", "opengv sac KNEIP + optimize"}, true, [](const PnPScene& s) {
+             return runOpenGV(s);
+         }}};
 }
 
 // ---- checks of one of our runs -------------------------------------------------------------------
@@ -374,8 +363,8 @@ std::string contractViolations(const PnPScene& sc, const SolverRun& r, double th
                << " px > threshold " << threshold << "\n";
     }
     for (int i = 0; i < n; ++i)
-        if (!returned[static_cast<size_t>(i)] && e[static_cast<size_t>(i)] < threshold - kRoundingPx &&
-            missing++ < 5)
+        if (!returned[static_cast<size_t>(i)] &&
+            e[static_cast<size_t>(i)] < threshold - kRoundingPx && missing++ < 5)
             os << "  point " << i << " has error " << e[static_cast<size_t>(i)]
                << " px < threshold but is not among the inliers of the returned pose\n";
     if (over > 5 || missing > 5)
@@ -405,8 +394,9 @@ int trueInliersReturned(const PnPScene& sc, const SolverRun& r)
 std::string reproduction(const PnPScene& sc, const cv::resection::RansacParams& p)
 {
     std::ostringstream os;
-    os << describe(sc.spec) << ", params{threshold=" << p.threshold << ", confidence=" << p.confidence
-       << ", maxIterations=" << p.maxIterations << ", seed=" << p.seed << ", score=" << p.score
+    os << describe(sc.spec) << ", params{threshold=" << p.threshold
+       << ", confidence=" << p.confidence << ", maxIterations=" << p.maxIterations
+       << ", seed=" << p.seed << ", score=" << p.score
        << ", localOptimization=" << p.localOptimization << ", refine=" << p.refine
        << ", fourthPointCheck=" << p.fourthPointCheck << "}";
     return os.str();
@@ -463,8 +453,8 @@ TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
     std::vector<PnPScene> scenes(static_cast<size_t>(nr * kSeedsPerRatio));
     std::vector<SolverRun> runs(scenes.size());
     parallelFor(static_cast<int>(scenes.size()), [&](int job) {
-        scenes[static_cast<size_t>(job)] =
-            makePnPScene(sweepSpec(kRatios[static_cast<size_t>(job / kSeedsPerRatio)], job % kSeedsPerRatio));
+        scenes[static_cast<size_t>(job)] = makePnPScene(
+            sweepSpec(kRatios[static_cast<size_t>(job / kSeedsPerRatio)], job % kSeedsPerRatio));
         runs[static_cast<size_t>(job)] = runOurs(scenes[static_cast<size_t>(job)], sweepParams());
     });
     for (int ri = 0; ri < nr; ++ri)
@@ -483,9 +473,11 @@ TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
             ASSERT_TRUE(r.ok) << "no pose\n" << repro;
             EXPECT_EQ(contractViolations(sc, r, kThreshold), "") << repro;
             const int found = trueInliersReturned(sc, r);
-            const double share = static_cast<double>(found) / static_cast<double>(sc.trueInliers.size());
-            EXPECT_GE(share, 0.99) << found << " of " << sc.trueInliers.size()
-                                   << " true inliers returned\n" << repro;
+            const double share =
+                static_cast<double>(found) / static_cast<double>(sc.trueInliers.size());
+            EXPECT_GE(share, 0.99)
+                << found << " of " << sc.trueInliers.size() << " true inliers returned\n"
+                << repro;
             EXPECT_LT(r.rotationError, 1e-3) << repro;
             worstShare = std::min(worstShare, share);
             worstRot = std::max(worstRot, r.rotationError);
@@ -498,8 +490,8 @@ TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
         std::cout << "[ stats    ] " << os.str() << "   worst share of true inliers returned "
                   << std::setprecision(4) << worstShare << ", worst rot err " << std::defaultfloat
                   << std::setprecision(3) << worstRot << " rad, mean iterations "
-                  << iterations / kSeedsPerRatio << ", mean models scored " << scored / kSeedsPerRatio
-                  << std::endl;
+                  << iterations / kSeedsPerRatio << ", mean models scored "
+                  << scored / kSeedsPerRatio << std::endl;
     }
 }
 
@@ -544,7 +536,8 @@ void crossCheck(int slowPeerSeedsAt01)
     std::vector<std::vector<SolverRun>> out(jobs.size());
     parallelFor(static_cast<int>(jobs.size()), [&](int j) {
         const Job& job = jobs[static_cast<size_t>(j)];
-        const PnPScene sc = makePnPScene(sweepSpec(kRatios[static_cast<size_t>(job.ratio)], job.seed));
+        const PnPScene sc =
+            makePnPScene(sweepSpec(kRatios[static_cast<size_t>(job.ratio)], job.seed));
         out[static_cast<size_t>(j)] = job.solver < 0
                                           ? std::vector<SolverRun>{runOurs(sc, sweepParams())}
                                           : ps[static_cast<size_t>(job.solver)].run(sc);
@@ -556,7 +549,8 @@ void crossCheck(int slowPeerSeedsAt01)
         ctx << "ratio " << std::fixed << std::setprecision(1) << kRatios[static_cast<size_t>(ri)];
         std::vector<const SolverRun*> ours(static_cast<size_t>(kSeedsPerRatio), nullptr);
         // theirs[k][v]: (seed, run) of result v of peer k
-        std::vector<std::vector<std::vector<std::pair<int, const SolverRun*>>>> theirs(static_cast<size_t>(np));
+        std::vector<std::vector<std::vector<std::pair<int, const SolverRun*>>>> theirs(
+            static_cast<size_t>(np));
         for (int k = 0; k < np; ++k)
             theirs[static_cast<size_t>(k)].resize(ps[static_cast<size_t>(k)].names.size());
         for (size_t j = 0; j < jobs.size(); ++j)
@@ -567,7 +561,8 @@ void crossCheck(int slowPeerSeedsAt01)
                 ours[static_cast<size_t>(jobs[j].seed)] = &out[j][0];
             else
                 for (size_t v = 0; v < out[j].size(); ++v)
-                    theirs[static_cast<size_t>(jobs[j].solver)][v].push_back({jobs[j].seed, &out[j][v]});
+                    theirs[static_cast<size_t>(jobs[j].solver)][v].push_back(
+                        {jobs[j].seed, &out[j][v]});
         }
         Cell oursAll;
         for (const SolverRun* r : ours)
@@ -592,7 +587,8 @@ void crossCheck(int slowPeerSeedsAt01)
                 const bool allSeeds = peer.runs == kSeedsPerRatio && peer.runs >= 20;
                 if (peer.runs < kSeedsPerRatio)
                     printCell(ctx.str(), "  ours on the same seeds", oursSame);
-                EXPECT_GE(oursSame.successes, peer.successes) << ctx.str() << ": successes vs " << name;
+                EXPECT_GE(oursSame.successes, peer.successes)
+                    << ctx.str() << ": successes vs " << name;
                 if (allSeeds)
                 {
                     EXPECT_LE(oursAll.medianError(), peer.medianError())
@@ -610,23 +606,17 @@ void crossCheck(int slowPeerSeedsAt01)
                 }
             }
         std::cout << "[ stats    ] " << ctx.str() << "   best peer: success " << 100.0 * bestRate
-                  << " % (" << bestRateBy << "), median rot err on all seeds " << bestMedian << " rad ("
-                  << bestMedianBy << "); ours " << 100.0 * oursAll.rate() << " %, "
+                  << " % (" << bestRateBy << "), median rot err on all seeds " << bestMedian
+                  << " rad (" << bestMedianBy << "); ours " << 100.0 * oursAll.rate() << " %, "
                   << oursAll.medianError() << " rad" << std::endl;
     }
 }
 
-TEST(PnPRansacCrossCheck, AtLeastAsGoodAsTheBestPeerAtEveryRatio)
-{
-    crossCheck(kSlowPeerSeeds);
-}
+TEST(PnPRansacCrossCheck, AtLeastAsGoodAsTheBestPeerAtEveryRatio) { crossCheck(kSlowPeerSeeds); }
 
 // The full protocol for the slow peers too (~400 s of CPU at ratio 0.1): run on demand with
 // --gtest_also_run_disabled_tests --gtest_filter=*CrossCheckAllSeeds*.
-TEST(PnPRansacCrossCheck, DISABLED_CrossCheckAllSeeds)
-{
-    crossCheck(kSeedsPerRatio);
-}
+TEST(PnPRansacCrossCheck, DISABLED_CrossCheckAllSeeds) { crossCheck(kSeedsPerRatio); }
 
 // =================================================================================================
 // Determinism
@@ -660,8 +650,8 @@ struct RawOutput
 RawOutput callRaw(const PnPScene& sc, const cv::resection::RansacParams& p)
 {
     RawOutput o;
-    o.ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), o.rvec,
-                                         o.tvec, o.inliers, p, o.report);
+    o.ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
+                                         o.rvec, o.tvec, o.inliers, p, o.report);
     return o;
 }
 
@@ -791,7 +781,8 @@ TEST(PnPRansacOptions, ScoringAndOptimisationVariantsAllSucceed)
         {"MSAC, no LO", cv::resection::RANSAC_SCORE_MSAC, false, true, 1e-3},
         {"MSAC, no refine", cv::resection::RANSAC_SCORE_MSAC, true, false, 1e-3},
         {"MSAC, no LO, no refine", cv::resection::RANSAC_SCORE_MSAC, false, false, 2e-2},
-        {"INLIER_COUNT, no LO, no refine", cv::resection::RANSAC_SCORE_INLIER_COUNT, false, false, 2e-2},
+        {"INLIER_COUNT, no LO, no refine", cv::resection::RANSAC_SCORE_INLIER_COUNT, false, false,
+         2e-2},
     };
     for (const Variant& v : variants)
     {
@@ -806,7 +797,8 @@ TEST(PnPRansacOptions, ScoringAndOptimisationVariantsAllSucceed)
                 p.refine = v.refine;
                 const SolverRun r = runOurs(sc, p);
                 ASSERT_TRUE(r.ok) << v.name << ": " << reproduction(sc, p);
-                EXPECT_EQ(contractViolations(sc, r, kThreshold), "") << v.name << ": " << reproduction(sc, p);
+                EXPECT_EQ(contractViolations(sc, r, kThreshold), "")
+                    << v.name << ": " << reproduction(sc, p);
                 EXPECT_LT(r.rotationError, v.maxRotation) << v.name << ": " << reproduction(sc, p);
                 if (!v.lo)
                     EXPECT_EQ(r.report.localOptimizations, 0) << v.name;
@@ -848,9 +840,9 @@ TEST(PnPRansacOptions, RefinedPoseIsTheLeastSquaresFitOfItsInliers)
                 }
                 cv::Mat rvec = (cv::Mat_<double>(3, 1) << r.rvec.x(), r.rvec.y(), r.rvec.z());
                 cv::Mat tvec = (cv::Mat_<double>(3, 1) << r.tvec.x(), r.tvec.y(), r.tvec.z());
-                cv::solvePnPRefineLM(X, x, sc.K, cv::noArray(), rvec, tvec,
-                                     cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS,
-                                                      100, 1e-15));
+                cv::solvePnPRefineLM(
+                    X, x, sc.K, cv::noArray(), rvec, tvec,
+                    cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-15));
                 SolverRun polished = r;
                 polished.rvec = eigenVector3(rvec);
                 polished.tvec = eigenVector3(tvec);
@@ -861,19 +853,22 @@ TEST(PnPRansacOptions, RefinedPoseIsTheLeastSquaresFitOfItsInliers)
                     s0 += e0[static_cast<size_t>(i)] * e0[static_cast<size_t>(i)];
                     s1 += e1[static_cast<size_t>(i)] * e1[static_cast<size_t>(i)];
                 }
-                const double rms0 = std::sqrt(s0 / r.inliers.size()), rms1 = std::sqrt(s1 / r.inliers.size());
+                const double rms0 = std::sqrt(s0 / r.inliers.size()),
+                             rms1 = std::sqrt(s1 / r.inliers.size());
                 ++runs;
                 if (!(rms1 >= rms0 * (1.0 - 1e-9)))
                     ++notConverged;
                 EXPECT_GE(rms1, rms0 * (1.0 - 1e-9))
-                    << "score " << score << ": the returned pose is not the least-squares fit of its "
+                    << "score " << score
+                    << ": the returned pose is not the least-squares fit of its "
                     << r.inliers.size() << " inliers: RMS " << std::setprecision(12) << rms0
                     << " px, polished " << rms1 << " px; rotation error " << r.rotationError
                     << " rad, polished " << rotationErrorOf(sc, polished.rvec) << " rad\n"
                     << reproduction(sc, p);
             }
-        std::cout << "[ stats    ] score " << score << ": returned pose not the LS fit of its inliers in "
-                  << notConverged << " of " << runs << " runs" << std::endl;
+        std::cout << "[ stats    ] score " << score
+                  << ": returned pose not the LS fit of its inliers in " << notConverged << " of "
+                  << runs << " runs" << std::endl;
     }
 }
 
@@ -927,10 +922,11 @@ TEST(PnPRansacInput, BadInputThrowsCvException)
     const cv::resection::RansacParams def;
     // fewer than 4 points
     for (int n : {1, 2, 3})
-        expectCvError(call({X.begin(), X.begin() + n}, {x.begin(), x.begin() + n}, def), "at least 4",
-                      std::to_string(n) + " points");
-    expectCvError([&] { cv::resection::solvePnPRansac(cv::Mat(), cv::Mat(), K, cv::noArray(), rvec, tvec); },
-                  "empty", "no points");
+        expectCvError(call({X.begin(), X.begin() + n}, {x.begin(), x.begin() + n}, def),
+                      "at least 4", std::to_string(n) + " points");
+    expectCvError(
+        [&] { cv::resection::solvePnPRansac(cv::Mat(), cv::Mat(), K, cv::noArray(), rvec, tvec); },
+        "empty", "no points");
     // mismatched sizes
     expectCvError(call(X, {x.begin(), x.end() - 1}, def), "imagePoints", "one image point fewer");
     expectCvError(call({X.begin(), X.end() - 1}, x, def), "objectPoints", "one object point fewer");
@@ -944,8 +940,8 @@ TEST(PnPRansacInput, BadInputThrowsCvException)
         expectCvError(call(X, xi, def), "NaN or Inf", "Inf image point");
         std::vector<cv::Point2f> xf(x.begin(), x.end());
         xf[3].y = -std::numeric_limits<float>::infinity();
-        expectCvError([&] { cv::resection::solvePnPRansac(X, xf, K, cv::noArray(), rvec, tvec); }, "Inf",
-                      "-Inf float image point");
+        expectCvError([&] { cv::resection::solvePnPRansac(X, xf, K, cv::noArray(), rvec, tvec); },
+                      "Inf", "-Inf float image point");
     }
     // parameters
     for (double t : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
@@ -1007,8 +1003,8 @@ TEST(PnPRansacNoPose, DegenerateDataReturnsFalseWithEmptyOutputs)
         std::vector<int> inl = {1, 2, 3};
         cv::resection::RansacReport rep;
         bool ok = true;
-        ASSERT_NO_THROW(ok = cv::resection::solvePnPRansac(c.X, c.x, K, cv::noArray(), rvec, tvec, inl,
-                                                           cv::resection::RansacParams(), rep))
+        ASSERT_NO_THROW(ok = cv::resection::solvePnPRansac(c.X, c.x, K, cv::noArray(), rvec, tvec,
+                                                           inl, cv::resection::RansacParams(), rep))
             << c.name;
         expectNoPose(ok, rvec, tvec, inl, rep, c.name);
         // The Mat form of the inliers too.
@@ -1039,8 +1035,8 @@ TEST(PnPRansacNoPose, AllOutliersReturnFalse)
                 cv::Mat rvec, tvec;
                 std::vector<int> inl;
                 cv::resection::RansacReport rep;
-                const bool ok = cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K,
-                                                              cv::noArray(), rvec, tvec, inl, p, rep);
+                const bool ok = cv::resection::solvePnPRansac(
+                    sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), rvec, tvec, inl, p, rep);
                 ++runs;
                 if (ok)
                     ++falsePoses;
@@ -1049,8 +1045,8 @@ TEST(PnPRansacNoPose, AllOutliersReturnFalse)
                                  " inliers of " + std::to_string(points) + ", rms " +
                                  std::to_string(rep.rmsError) + " px)");
             }
-    std::cout << "[ stats    ] all-outlier scenes with a pose returned: " << falsePoses << " of " << runs
-              << std::endl;
+    std::cout << "[ stats    ] all-outlier scenes with a pose returned: " << falsePoses << " of "
+              << runs << std::endl;
 }
 
 // cv::solvePnPRansac accepts fixed-size outputs (cv::Vec3d) and returns false when it finds no pose;
@@ -1067,13 +1063,13 @@ TEST(PnPRansacNoPose, FixedSizeOutputsReturnFalseWithoutThrowing)
     EXPECT_FALSE(ok);
     // (what cv::solvePnPRansac does with the same call)
     cv::Vec3d r2, t2;
-    EXPECT_NO_THROW(ok = cv::solvePnPRansac(X, sc.imagePoints, sc.K, cv::noArray(), r2, t2, false, 100,
-                                            2.0f, 0.99, cv::noArray(), cv::SOLVEPNP_P3P));
+    EXPECT_NO_THROW(ok = cv::solvePnPRansac(X, sc.imagePoints, sc.K, cv::noArray(), r2, t2, false,
+                                            100, 2.0f, 0.99, cv::noArray(), cv::SOLVEPNP_P3P));
     EXPECT_FALSE(ok);
     // A pose found: Vec3d outputs work.
     const PnPScene good = smallScene(60);
-    ASSERT_TRUE(cv::resection::solvePnPRansac(good.objectPoints, good.imagePoints, good.K, cv::noArray(),
-                                              rvec, tvec, inl));
+    ASSERT_TRUE(cv::resection::solvePnPRansac(good.objectPoints, good.imagePoints, good.K,
+                                              cv::noArray(), rvec, tvec, inl));
     EXPECT_LT(rotationErrorOf(good, Eigen::Vector3d(rvec[0], rvec[1], rvec[2])), 1e-3);
 }
 
@@ -1090,8 +1086,9 @@ TEST(PnPRansacInput, SkewedCameraMatrixKeepsThresholdsInPixels)
     {
         const cv::Point3d& P = sc.objectPoints[i];
         const Eigen::Vector3d xc = sc.R * Eigen::Vector3d(P.x, P.y, P.z) + sc.t;
-        sc.imagePoints[i] = cv::Point2d(sc.K(0, 0) * xc.x() / xc.z() + sc.K(0, 1) * xc.y() / xc.z() + sc.K(0, 2),
-                                        sc.K(1, 1) * xc.y() / xc.z() + sc.K(1, 2));
+        sc.imagePoints[i] =
+            cv::Point2d(sc.K(0, 0) * xc.x() / xc.z() + sc.K(0, 1) * xc.y() / xc.z() + sc.K(0, 2),
+                        sc.K(1, 1) * xc.y() / xc.z() + sc.K(1, 2));
     }
     sc.imagePoints[7].y += 1.95;
     cv::resection::RansacParams p;
@@ -1111,7 +1108,8 @@ TEST(PnPRansacInput, SkewedCameraMatrixKeepsThresholdsInPixels)
         {
             const cv::Point3d& P = sc.objectPoints[i];
             const Eigen::Vector3d xc = R * Eigen::Vector3d(P.x, P.y, P.z) + tv;
-            const double u = sc.K(0, 0) * xc.x() / xc.z() + sc.K(0, 1) * xc.y() / xc.z() + sc.K(0, 2);
+            const double u =
+                sc.K(0, 0) * xc.x() / xc.z() + sc.K(0, 1) * xc.y() / xc.z() + sc.K(0, 2);
             const double v = sc.K(1, 1) * xc.y() / xc.z() + sc.K(1, 2);
             c += (u - sc.imagePoints[i].x) * (u - sc.imagePoints[i].x) +
                  (v - sc.imagePoints[i].y) * (v - sc.imagePoints[i].y);
@@ -1138,16 +1136,19 @@ TEST(PnPRansacInput, FloatDoubleAndLayoutsAgree)
     std::vector<cv::Point2f> xf(sc.imagePoints.begin(), sc.imagePoints.end());
     std::vector<cv::Point3d> Xd(Xf.begin(), Xf.end());
     std::vector<cv::Point2d> xd(xf.begin(), xf.end());
-    const cv::Mat Xd_nx3 = cv::Mat(Xd).reshape(1, n).clone(), xd_nx2 = cv::Mat(xd).reshape(1, n).clone();
-    const cv::Mat Xf_nx3 = cv::Mat(Xf).reshape(1, n).clone(), xf_nx2 = cv::Mat(xf).reshape(1, n).clone();
-    const cv::Mat Xd_1xn = cv::Mat(Xd).reshape(3, 1).clone(), xd_1xn = cv::Mat(xd).reshape(2, 1).clone();
+    const cv::Mat Xd_nx3 = cv::Mat(Xd).reshape(1, n).clone(),
+                  xd_nx2 = cv::Mat(xd).reshape(1, n).clone();
+    const cv::Mat Xf_nx3 = cv::Mat(Xf).reshape(1, n).clone(),
+                  xf_nx2 = cv::Mat(xf).reshape(1, n).clone();
+    const cv::Mat Xd_1xn = cv::Mat(Xd).reshape(3, 1).clone(),
+                  xd_1xn = cv::Mat(xd).reshape(2, 1).clone();
     cv::Mat K32;
     cv::Mat(sc.K).convertTo(K32, CV_32F);  // 800, 320, 240 are exact in float
     const cv::resection::RansacParams p = sweepParams(4);
 
     RawOutput ref;
-    ref.ok = cv::resection::solvePnPRansac(Xd, xd, sc.K, cv::noArray(), ref.rvec, ref.tvec, ref.inliers,
-                                           p, ref.report);
+    ref.ok = cv::resection::solvePnPRansac(Xd, xd, sc.K, cv::noArray(), ref.rvec, ref.tvec,
+                                           ref.inliers, p, ref.report);
     ASSERT_TRUE(ref.ok);
     EXPECT_EQ(ref.rvec.type(), CV_64F);
     EXPECT_EQ(ref.rvec.rows * ref.rvec.cols, 3);
@@ -1168,15 +1169,16 @@ TEST(PnPRansacInput, FloatDoubleAndLayoutsAgree)
     for (const Layout& l : layouts)
     {
         RawOutput o;
-        o.ok = cv::resection::solvePnPRansac(l.X, l.x, l.K, cv::noArray(), o.rvec, o.tvec, o.inliers, p,
-                                             o.report);
+        o.ok = cv::resection::solvePnPRansac(l.X, l.x, l.K, cv::noArray(), o.rvec, o.tvec,
+                                             o.inliers, p, o.report);
         expectIdentical(ref, o, l.name);
     }
     // The std::vector<Point3f> inputs directly (not through a Mat header), and float outputs.
     {
         cv::Mat_<float> rvec32, tvec32;
         std::vector<int> inl;
-        ASSERT_TRUE(cv::resection::solvePnPRansac(Xf, xf, sc.K, cv::noArray(), rvec32, tvec32, inl, p));
+        ASSERT_TRUE(
+            cv::resection::solvePnPRansac(Xf, xf, sc.K, cv::noArray(), rvec32, tvec32, inl, p));
         EXPECT_EQ(rvec32.type(), CV_32F);
         cv::Mat r64;
         ref.rvec.convertTo(r64, CV_32F);
@@ -1186,8 +1188,9 @@ TEST(PnPRansacInput, FloatDoubleAndLayoutsAgree)
     // And the unrounded double scene is within noise of the float one.
     const SolverRun full = runOurs(sc, p);
     ASSERT_TRUE(full.ok);
-    EXPECT_LT(rotationAngleBetween(rotationFromRvec(full.rvec), rotationFromRvec(eigenVector3(ref.rvec))),
-              1e-5);
+    EXPECT_LT(
+        rotationAngleBetween(rotationFromRvec(full.rvec), rotationFromRvec(eigenVector3(ref.rvec))),
+        1e-5);
 }
 
 TEST(PnPRansacInput, InliersAsVectorAndAsMat)
@@ -1196,10 +1199,10 @@ TEST(PnPRansacInput, InliersAsVectorAndAsMat)
     const cv::resection::RansacParams p = sweepParams(3);
     cv::Mat r1, t1, r2, t2, inlMat;
     std::vector<int> inlVec;
-    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), r1,
-                                              t1, inlVec, p));
-    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), r2,
-                                              t2, inlMat, p));
+    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
+                                              r1, t1, inlVec, p));
+    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
+                                              r2, t2, inlMat, p));
     EXPECT_EQ(inlMat.type(), CV_32S);
     EXPECT_EQ(inlMat.cols, 1);
     EXPECT_EQ(inlMat.rows, static_cast<int>(inlVec.size()));
@@ -1210,8 +1213,8 @@ TEST(PnPRansacInput, InliersAsVectorAndAsMat)
     EXPECT_TRUE(bitwiseEqual(t1, t2));
     // Without inliers and without a report: the same pose.
     cv::Mat r3, t3;
-    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), r3,
-                                              t3, cv::noArray(), p));
+    ASSERT_TRUE(cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(),
+                                              r3, t3, cv::noArray(), p));
     EXPECT_TRUE(bitwiseEqual(r1, r3));
     EXPECT_TRUE(bitwiseEqual(t1, t3));
 }
@@ -1254,8 +1257,8 @@ TEST(PnPRansacReport, MaxIterationsCapsTheSamples)
     EXPECT_EQ(rep.iterations, 500);  // w = 0.1 needs ~69,000: the cap stops it
     // And the Fischler-Bolles bound stops a clean scene early.
     const PnPScene clean = makePnPScene(sweepSpec(0.9, 0));
-    cv::resection::solvePnPRansac(clean.objectPoints, clean.imagePoints, clean.K, cv::noArray(), rvec,
-                                  tvec, cv::noArray(), sweepParams(0), rep);
+    cv::resection::solvePnPRansac(clean.objectPoints, clean.imagePoints, clean.K, cv::noArray(),
+                                  rvec, tvec, cv::noArray(), sweepParams(0), rep);
     EXPECT_TRUE(rep.success);
     EXPECT_LE(rep.iterations, 30);  // k = log(0.001) / log(1 - 0.9^4) = 7
 }

@@ -227,6 +227,21 @@ void writeVector(OutputArray out, const Vec3d& v)
     Mat(3, 1, CV_64F, const_cast<double*>(v.val)).convertTo(out.getMat(), depth);
 }
 
+void writeIndices(OutputArray out, const std::vector<int>& indices)
+{
+    if (!out.needed())
+        return;
+    out.create(static_cast<int>(indices.size()), 1, CV_32S);
+    Mat dst = out.getMat();  // Mx1, or 1xM for a std::vector<int>
+    Mat(dst.size(), CV_32S, const_cast<int*>(indices.data())).copyTo(dst);
+}
+
+void clearOutput(OutputArray out)
+{
+    if (out.needed() && !out.fixedSize())
+        out.release();
+}
+
 }  // namespace detail
 }  // namespace resection
 }  // namespace cv

@@ -47,6 +47,13 @@ void writeVectors(OutputArrayOfArrays out, const Vec3d* v, int count);
 //! Writes a 3x1 vector to an OutputArray; depth CV_64F unless the caller fixed it.
 void writeVector(OutputArray out, const Vec3d& v);
 
+//! Writes indices as an Mx1 CV_32S array (1xM for a std::vector<int>), if out is needed.
+void writeIndices(OutputArray out, const std::vector<int>& indices);
+
+//! Empties an output that is needed (the "no result" of a robust estimator); a fixed-size output
+//! (Matx, Vec), which cannot be emptied, is left as it was.
+void clearOutput(OutputArray out);
+
 }  // namespace detail
 }  // namespace resection
 }  // namespace cv

@@ -14,6 +14,7 @@
 #include "pose_refinement.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
+#include "ransac_params.hpp"
 #include "zeng_wang_p3p_core.hpp"
 
 namespace cv {
@@ -167,25 +168,6 @@ int minimumSupport(const std::vector<Eigen::Vector2d>& x, const Matx33d& K, int 
     return std::max(4, s + k);
 }
 
-// No pose: empty outputs (a fixed-size output, which cannot be emptied, is left as it was).
-void clearOutput(OutputArray a)
-{
-    if (a.needed() && !a.fixedSize())
-        a.release();
-}
-
-void checkParams(const RansacParams& p)
-{
-    if (!(p.threshold > 0.0) || !std::isfinite(p.threshold))
-        CV_Error(Error::StsBadArg, "solvePnPRansac: params.threshold must be positive (pixels)");
-    if (!(p.confidence > 0.0 && p.confidence < 1.0))
-        CV_Error(Error::StsBadArg, "solvePnPRansac: params.confidence must lie in (0, 1)");
-    if (p.maxIterations <= 0)
-        CV_Error(Error::StsBadArg, "solvePnPRansac: params.maxIterations must be positive");
-    if (p.score != RANSAC_SCORE_MSAC && p.score != RANSAC_SCORE_INLIER_COUNT)
-        CV_Error(Error::StsBadArg, "solvePnPRansac: params.score must be a RansacScore");
-}
-
 }  // namespace
 
 bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
@@ -193,7 +175,7 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
                     const RansacParams& params, RansacReport& report)
 {
     CV_INSTRUMENT_REGION();
-    checkParams(params);
+    const core::RansacOptions opt = detail::ransacOptions(params, "solvePnPRansac");
     report = RansacReport();
     std::vector<double> Xbuf = detail::readPointList(objectPoints, 3, "objectPoints");
     std::vector<double> xbuf = detail::readPointList(imagePoints, 2, "imagePoints");
@@ -217,15 +199,6 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
     }
     const PoseEstimator estimator(X, x, Eigen::Vector2d(K(0, 0), K(1, 1)), K(0, 1),
                                   params.fourthPointCheck);
-    core::RansacOptions opt;
-    opt.threshold = params.threshold;
-    opt.confidence = params.confidence;
-    opt.maxIterations = params.maxIterations;
-    opt.seed = static_cast<std::uint64_t>(params.seed);
-    opt.msac = params.score == RANSAC_SCORE_MSAC;
-    opt.localOptimization = params.localOptimization;
-    opt.refine = params.refine;
-
     core::CameraPose pose;
     std::vector<int> inlierIndices;
     core::RansacStats stats;
@@ -233,15 +206,12 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
     const bool ok = found && static_cast<int>(inlierIndices.size()) >=
                                  minimumSupport(x, K, estimator.sampleSize(), params.threshold,
                                                 stats.modelsScored);
-    report.iterations = stats.iterations;
-    report.degenerateSamples = stats.degenerateSamples;
-    report.modelsScored = stats.modelsScored;
-    report.localOptimizations = stats.localOptimizations;
+    detail::reportLoopStatistics(stats, report);
     if (!ok)
     {
-        clearOutput(rvec);
-        clearOutput(tvec);
-        clearOutput(inliers);
+        detail::clearOutput(rvec);
+        detail::clearOutput(tvec);
+        detail::clearOutput(inliers);
         return false;
     }
     double sum = 0.0;
@@ -254,12 +224,7 @@ bool solvePnPRansac(InputArray objectPoints, InputArray imagePoints, InputArray 
     const Eigen::Vector3d r = core::rotationVector(pose.R);
     detail::writeVector(rvec, Vec3d(r.x(), r.y(), r.z()));
     detail::writeVector(tvec, Vec3d(pose.t.x(), pose.t.y(), pose.t.z()));
-    if (inliers.needed())
-    {
-        inliers.create(static_cast<int>(inlierIndices.size()), 1, CV_32S);
-        Mat dst = inliers.getMat();  // Mx1, or 1xM for a std::vector<int>
-        Mat(dst.size(), CV_32S, inlierIndices.data()).copyTo(dst);
-    }
+    detail::writeIndices(inliers, inlierIndices);
     return true;
 }
 

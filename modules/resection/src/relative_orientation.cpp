@@ -18,6 +18,7 @@
 #include "opencv2/resection/relative.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
+#include "ransac_params.hpp"
 
 namespace cv {
 namespace resection {
@@ -199,9 +200,9 @@ Matx33d toMatx(const Eigen::Matrix3d& e)
     return m;
 }
 
-// The photogrammetric result of a pose; statistics over idx[0..count) (all when idx is null).
-RelativeOrientation orientationOf(const core::RelativePose& pose, const Pair& pair, const int* idx,
-                                  int count, const core::ResidualSpec& spec)
+// The angles (eq. 13 decomposition), model rotations m, n and base direction of a pose, without
+// statistics.
+RelativeOrientation geometryOf(const core::RelativePose& pose)
 {
     RelativeOrientation ro;
     const core::RelativeAngles a = core::anglesFromPose(pose);
@@ -215,6 +216,14 @@ RelativeOrientation orientationOf(const core::RelativePose& pose, const Pair& pa
     ro.m = toMatx(m);
     ro.n = toMatx(n);
     ro.baseDirection = Vec3d(pose.b.x(), pose.b.y(), pose.b.z());
+    return ro;
+}
+
+// The photogrammetric result of a pose; statistics over idx[0..count) (all when idx is null).
+RelativeOrientation orientationOf(const core::RelativePose& pose, const Pair& pair, const int* idx,
+                                  int count, const core::ResidualSpec& spec)
+{
+    RelativeOrientation ro = geometryOf(pose);
     const double cost = core::residualCost(pair.x1.data(), pair.x2.data(), idx, count, pose, spec);
     ro.rmsError = count > 0 ? std::sqrt(cost / count) : 0.0;
     ro.yParallaxRms =
@@ -365,18 +374,6 @@ private:
     core::PipelineOptions options_;
 };
 
-void checkRansacParams(const RansacParams& p, const char* fn)
-{
-    if (!(p.threshold > 0.0) || !std::isfinite(p.threshold))
-        CV_Error(Error::StsBadArg, format("%s: params.threshold must be positive (pixels)", fn));
-    if (!(p.confidence > 0.0 && p.confidence < 1.0))
-        CV_Error(Error::StsBadArg, format("%s: params.confidence must lie in (0, 1)", fn));
-    if (p.maxIterations <= 0)
-        CV_Error(Error::StsBadArg, format("%s: params.maxIterations must be positive", fn));
-    if (p.score != RANSAC_SCORE_MSAC && p.score != RANSAC_SCORE_INLIER_COUNT)
-        CV_Error(Error::StsBadArg, format("%s: params.score must be a RansacScore", fn));
-}
-
 void writeMatrix(OutputArray out, const Eigen::Matrix3d& M)
 {
     const int depth = out.fixedType() ? out.depth() : CV_64F;
@@ -441,7 +438,7 @@ bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray 
 {
     CV_INSTRUMENT_REGION();
     const char* fn = "findRelativeOrientation";
-    checkRansacParams(params, fn);
+    const core::RansacOptions opt = detail::ransacOptions(params, fn);
     checkParams(roParams, fn);
     report = RansacReport();
     orientation = RelativeOrientation();
@@ -453,23 +450,12 @@ bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray 
     if (!(roParams.yParallaxThreshold > 0.0))
         options.yParallaxThreshold = 2.0 * params.threshold / pair.scale;
     const RelativeEstimator estimator(pair, options);
-    core::RansacOptions opt;
-    opt.threshold = params.threshold;
-    opt.confidence = params.confidence;
-    opt.maxIterations = params.maxIterations;
-    opt.seed = static_cast<std::uint64_t>(params.seed);
-    opt.msac = params.score == RANSAC_SCORE_MSAC;
-    opt.localOptimization = params.localOptimization;
-    opt.refine = params.refine;
 
     RelativeModel model;
     std::vector<int> idx;
     core::RansacStats stats;
     bool ok = core::ransac(estimator, opt, model, idx, stats);
-    report.iterations = stats.iterations;
-    report.degenerateSamples = stats.degenerateSamples;
-    report.modelsScored = stats.modelsScored;
-    report.localOptimizations = stats.localOptimizations;
+    detail::reportLoopStatistics(stats, report);
     const int sampleSize = estimator.sampleSize();
     // The method of section 3 on the consensus set, with the RANSAC model as one more
     // approximation: the rank-deficient (planar) case and the choice among equally good solutions
@@ -508,9 +494,9 @@ bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray 
     if (!ok)
     {
         // Empty outputs; fixed-size ones (Matx33d, Vec3d), which cannot be emptied, stay as they were.
-        for (const _OutputArray* out : {&R, &t, &inliers})
-            if (out->needed() && !out->fixedSize())
-                out->release();
+        detail::clearOutput(R);
+        detail::clearOutput(t);
+        detail::clearOutput(inliers);
         return false;
     }
     const int count = static_cast<int>(idx.size());
@@ -528,12 +514,7 @@ bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray 
     report.success = true;
 
     writeRt(model.pose, R, t);
-    if (inliers.needed())
-    {
-        inliers.create(count, 1, CV_32S);
-        Mat dst = inliers.getMat();  // Mx1, or 1xM for a std::vector<int>
-        Mat(dst.size(), CV_32S, idx.data()).copyTo(dst);
-    }
+    detail::writeIndices(inliers, idx);
     return true;
 }
 
@@ -581,19 +562,7 @@ RelativeOrientation relativeOrientationFromRt(InputArray R, InputArray t)
     core::RelativePose pose;
     pose.Q = kFlip * Rcv.transpose() * kFlip;
     pose.b = -(pose.Q * kFlip * tcv).normalized();
-    RelativeOrientation ro;
-    const core::RelativeAngles a = core::anglesFromPose(pose);
-    ro.phi1 = a[0];
-    ro.kappa1 = a[1];
-    ro.omega2 = a[2];
-    ro.phi2 = a[3];
-    ro.kappa2 = a[4];
-    Eigen::Matrix3d m, n;
-    core::modelRotations(pose, m, n);
-    ro.m = toMatx(m);
-    ro.n = toMatx(n);
-    ro.baseDirection = Vec3d(pose.b.x(), pose.b.y(), pose.b.z());
-    return ro;
+    return geometryOf(pose);
 }
 
 RelativeOrientation relativeOrientationFromAngles(double phi1, double kappa1, double omega2,

@@ -576,18 +576,9 @@ struct Normal5
 double accumulate(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx, int count,
                   const ResidualSpec& spec, const RelativePose& pose, Normal5* ne)
 {
-    const Eigen::Matrix3d A = coplanarityMatrix(pose);
     if (!ne)
-    {
-        double cost = 0.0;
-        for (int k = 0; k < count; ++k)
-        {
-            const int i = at(idx, k);
-            const double r = residual(x1[i], x2[i], pose, A, spec);
-            cost += r * r;
-        }
-        return cost;
-    }
+        return residualCost(x1, x2, idx, count, pose, spec);
+    const Eigen::Matrix3d A = coplanarityMatrix(pose);
     ne->JtJ.setZero();
     ne->Jtr.setZero();
     Eigen::Vector3d t[2];

@@ -20,12 +20,16 @@ option(RESECTION_BUILD_SAMPLES "Build the sample programs" ON)
 option(RESECTION_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RESECTION_WARNINGS_AS_ERRORS "Turn compiler warnings in this project's code into errors" OFF)
 option(RESECTION_BUILD_PYTHON "Build the Python extension `resection` (pybind11; python/)" ON)
+option(RESECTION_WITH_CERES "Build the bundle adjustment (needs Ceres; without it adjustBundle throws StsNotImplemented)" ON)
 
 # ---- dependencies -------------------------------------------------------------------------------
 # Imported targets put their include directories on the command line as -isystem, so warnings in
 # OpenCV, Eigen, OpenGV, GoogleTest and benchmark headers stay silent.
 find_package(OpenCV 4.6 REQUIRED core calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(RESECTION_WITH_CERES)
+    find_package(Ceres 2.0 REQUIRED)  # imported target Ceres::ceres; the bundle adjustment only
+endif()
 if(RESECTION_BUILD_TESTS)
     find_package(opengv REQUIRED)  # imported target `opengv`; tests and perf only, never the library
 elseif(RESECTION_BUILD_PERF)

@@ -10,8 +10,12 @@ packages=(
     cmake g++ ninja-build ccache pkg-config
     # library
     libopencv-dev libeigen3-dev
+    # the bundle adjustment (bundle.hpp)
+    libceres-dev
     # tests and benchmarks
     libopengv-dev libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
+    # real calibration data of the bundle tests: the chessboard views left01..left14.jpg
+    opencv-doc
     # Python bindings and their tests (Debian's python3 + numpy 1.24 + OpenCV 4.6 + pybind11 2.10)
     python3-dev pybind11-dev python3-pybind11 python3-opencv python3-numpy python3-pytest
     # `python3 -m venv` (with pip) for the pip install check; pip fetches scikit-build-core, pybind11

@@ -22,6 +22,16 @@ if(COMMAND ocv_define_module)
     if(TARGET Eigen3::Eigen)
         ocv_target_link_libraries(${the_module} PRIVATE Eigen3::Eigen)
     endif()
+    # The bundle adjustment needs Ceres (as opencv_contrib's sfm module); without it adjustBundle()
+    # throws StsNotImplemented.
+    find_package(Ceres 2.0 QUIET)
+    if(Ceres_FOUND)
+        ocv_target_link_libraries(${the_module} PRIVATE Ceres::ceres)
+        target_compile_definitions(${the_module} PRIVATE RESECTION_HAVE_CERES=1)
+        message(STATUS "opencv_resection: bundle adjustment with Ceres ${Ceres_VERSION}")
+    else()
+        message(STATUS "opencv_resection: Ceres not found, adjustBundle() is not available")
+    endif()
     return()
 endif()
 
@@ -55,6 +65,10 @@ target_compile_definitions(opencv_resection_objects PRIVATE CVAPI_EXPORTS)
 target_include_directories(opencv_resection_objects PRIVATE
                            "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(opencv_resection_objects PRIVATE opencv_core opencv_calib3d Eigen3::Eigen)
+if(TARGET Ceres::ceres)
+    target_link_libraries(opencv_resection_objects PRIVATE Ceres::ceres)
+    target_compile_definitions(opencv_resection_objects PRIVATE RESECTION_HAVE_CERES=1)
+endif()
 resection_target_warnings(opencv_resection_objects)
 
 # The public shared library (Eigen is a private, header-only dependency: not propagated).
@@ -64,6 +78,9 @@ target_include_directories(opencv_resection PUBLIC
                            $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:${RESECTION_INSTALL_INCLUDEDIR}>)
 target_link_libraries(opencv_resection PUBLIC opencv_core opencv_calib3d)
+if(TARGET Ceres::ceres)
+    target_link_libraries(opencv_resection PRIVATE Ceres::ceres)
+endif()
 set_target_properties(opencv_resection PROPERTIES
                       EXPORT_NAME opencv_resection
                       VERSION ${PROJECT_VERSION}
@@ -76,6 +93,9 @@ if(RESECTION_BUILD_TESTS OR RESECTION_BUILD_PERF)
     target_include_directories(opencv_resection_internal PUBLIC
                                "${CMAKE_CURRENT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/src")
     target_link_libraries(opencv_resection_internal PUBLIC opencv_core opencv_calib3d Eigen3::Eigen)
+    if(TARGET Ceres::ceres)
+        target_link_libraries(opencv_resection_internal PUBLIC Ceres::ceres)
+    endif()
 endif()
 
 # ---- install + CMake package --------------------------------------------------------------------

@@ -39,8 +39,8 @@ struct Tracks
 
 /** Reads the N x 4 observations (image, id, x, y) for `imageCount` photographs; throws naming the
  *  row and the value for a bad layout, NaN, an image index out of range, a non-integer or
- *  out-of-range id, or a duplicate (image, id). */
-Tracks readTracks(InputArray observations, int imageCount);
+ *  out-of-range id, or a duplicate (image, id); messages start with `fn`, the public function. */
+Tracks readTracks(InputArray observations, int imageCount, const char* fn = "orientBlock");
 
 //! The approximations' camera: principal point at the image centre, no distortion, pixels.
 struct Camera

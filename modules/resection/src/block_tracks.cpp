@@ -15,35 +15,34 @@ namespace block {
 namespace {
 
 // The observations as an N x 4 CV_64F matrix, from N x 4 1-channel or N x 1 / 1 x N 4-channel.
-Mat observationMatrix(InputArray observations)
+Mat observationMatrix(InputArray observations, const char* fn)
 {
     Mat m = observations.getMat();
     if (m.empty())
         CV_Error(Error::StsBadSize,
-                 "orientBlock: observations is empty (need rows image, id, x, y)");
+                 format("%s: observations is empty (need rows image, id, x, y)", fn));
     if (m.depth() != CV_32F && m.depth() != CV_64F)
-        CV_Error(
-            Error::StsUnsupportedFormat,
-            format("orientBlock: observations has depth %d; CV_32F or CV_64F expected", m.depth()));
+        CV_Error(Error::StsUnsupportedFormat,
+                 format("%s: observations has depth %d; CV_32F or CV_64F expected", fn, m.depth()));
     if (m.channels() == 4 && (m.cols == 1 || m.rows == 1))
         m = m.reshape(1, (int)m.total());
     else if (!(m.channels() == 1 && m.cols == 4 && m.dims == 2))
         CV_Error(Error::StsBadSize,
-                 format("orientBlock: observations is %d x %d with %d channels; N x 4 (image, id, "
+                 format("%s: observations is %d x %d with %d channels; N x 4 (image, id, "
                         "x, y) or N x 1 4-channel expected",
-                        m.rows, m.cols, m.channels()));
+                        fn, m.rows, m.cols, m.channels()));
     Mat d;
     m.convertTo(d, CV_64F);
     return d;
 }
 
-int integerField(double v, int row, const char* what, double lo, double hi)
+int integerField(double v, int row, const char* what, double lo, double hi, const char* fn)
 {
     if (!(v >= lo && v <= hi) || v != std::floor(v))
         CV_Error(Error::StsBadArg,
-                 format("orientBlock: observations row %d: %s = %.17g is not an integer in [%.0f, "
+                 format("%s: observations row %d: %s = %.17g is not an integer in [%.0f, "
                         "%.0f]",
-                        row, what, v, lo, hi));
+                        fn, row, what, v, lo, hi));
     return (int)v;
 }
 
@@ -71,9 +70,9 @@ int Tracks::indexOf(int id) const
     return it != pointId.end() && *it == id ? (int)(it - pointId.begin()) : -1;
 }
 
-Tracks readTracks(InputArray observations, int imageCount)
+Tracks readTracks(InputArray observations, int imageCount, const char* fn)
 {
-    const Mat m = observationMatrix(observations);
+    const Mat m = observationMatrix(observations, fn);
     Tracks t;
     t.images = imageCount;
     std::map<int, int> ids;
@@ -85,17 +84,17 @@ Tracks readTracks(InputArray observations, int imageCount)
         for (int k = 2; k < 4; ++k)
             if (!std::isfinite(v[k]) || std::abs(v[k]) > 1e9)
                 CV_Error(Error::StsBadArg,
-                         format("orientBlock: observations row %d: %s = %g is not a finite pixel "
+                         format("%s: observations row %d: %s = %g is not a finite pixel "
                                 "coordinate within 1e9",
-                                r, k == 2 ? "x" : "y", v[k]));
-        const int image = integerField(v[0], r, "image index", 0, imageCount - 1.0);
-        const int id = integerField(v[1], r, "point id", -2147483647.0, 2147483647.0);
+                                fn, r, k == 2 ? "x" : "y", v[k]));
+        const int image = integerField(v[0], r, "image index", 0, imageCount - 1.0, fn);
+        const int id = integerField(v[1], r, "point id", -2147483647.0, 2147483647.0, fn);
         auto dup = seen.emplace(std::make_pair(image, id), r);
         if (!dup.second)
             CV_Error(Error::StsBadArg,
-                     format("orientBlock: observations rows %d and %d both measure point %d in "
+                     format("%s: observations rows %d and %d both measure point %d in "
                             "image %d (one row per image and point)",
-                            dup.first->second, r, id, image));
+                            fn, dup.first->second, r, id, image));
         ids.emplace(id, 0);
         rowId[r] = id;
     }

@@ -33,6 +33,7 @@ Rules for every function (doc/robustness.md), stated once:
     @defgroup resection_absolute Absolute orientation: 3D similarity (Hattori-Seki 4.(2))
     @defgroup resection_angles Rotation angles with an adaptive order (Hattori-Seki 4.(3))
     @defgroup resection_block Block orientation without approximate values (Hattori-Seki 4)
+    @defgroup resection_bundle Self-calibrating bundle adjustment (Hattori-Seki 5.(2), Brown eq. 36)
 @}
 */
 
@@ -44,5 +45,6 @@ Rules for every function (doc/robustness.md), stated once:
 #include "opencv2/resection/angles.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
+#include "opencv2/resection/bundle.hpp"
 
 #endif

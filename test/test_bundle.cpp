@@ -315,7 +315,7 @@ struct RealRun
     int oriented = 0;
 };
 
-RealRun calibrateRealBlock(bool withControl)
+RealRun calibrateRealBlock(bool withControl, double controlSigma = 0)
 {
     Mat obs, control;
     std::vector<BlockCamera> cams;
@@ -331,6 +331,7 @@ RealRun calibrateRealBlock(bool withControl)
     r.oriented = orientBlock(obs, cams, control, approx, ids, X, rays, br, bo);
     BundleOptions o;
     o.calibrate = INTERIOR_ALL;
+    o.controlSigma = controlSigma;
     std::vector<BundleImage> images;
     adjustBundle(obs, {interiorFromBlockCamera(cams[0])}, control, approx, ids, X, r.cal, images,
                  outIds, outX, outS, r.report, o);
@@ -341,7 +342,12 @@ TEST(BundleRealBlock, SelfCalibrationWithAndWithoutControl)
 {
     if (!std::ifstream(realBlockPath()).good())
         GTEST_SKIP() << "the DBAT block is absent: " << realBlockPath();
-    const RealRun c = calibrateRealBlock(true), f = calibrateRealBlock(false);
+    // The control points are the nominal corners of a 1 m square: held fixed they strain the
+    // network (12 constraints for a datum of 7); weighted with 1 mm they do not.
+    const RealRun fixed = calibrateRealBlock(true), c = calibrateRealBlock(true, 0.001),
+                  f = calibrateRealBlock(false);
+    std::printf("[ bundle   ] DBAT, control fixed: c %.4f mm, sigma0 %.3f px, RMS %.3f px\n",
+                fixed.cal[0].c, fixed.report.sigma0, fixed.report.rmsError);
     ASSERT_EQ(c.oriented, 21);
     ASSERT_TRUE(c.report.converged) << c.report.message;
     ASSERT_TRUE(c.report.precisionsComputed) << c.report.message;
@@ -370,7 +376,12 @@ TEST(BundleRealBlock, SelfCalibrationWithAndWithoutControl)
     EXPECT_LT(std::abs(g.c - io.c), sd.c);
     EXPECT_LT(std::abs(g.x0 - io.x0), sd.x0);
     EXPECT_LT(std::abs(g.y0 - io.y0), sd.y0);
-    EXPECT_NEAR(f.report.sigma0, c.report.sigma0, 0.05 * c.report.sigma0);
+    // sigma0 of the free network within the standard deviation of the controlled run's sigma0,
+    // sigma0 / sqrt(2 redundancy).
+    EXPECT_NEAR(f.report.sigma0, c.report.sigma0,
+                c.report.sigma0 / std::sqrt(2.0 * c.report.redundancy));
+    std::printf("[ bundle   ] DBAT: control RMS %.2f mm (weighted), redundancy %d\n",
+                1e3 * c.report.controlRms, c.report.redundancy);
 }
 
 }  // namespace

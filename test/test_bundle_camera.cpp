@@ -1,0 +1,808 @@
+// This file is part of the resection module tests.
+// The interior orientation of the bundle adjustment (opencv2/resection/bundle.hpp,
+// src/bundle_camera.cpp, src/bundle_model.hpp): Brown's model of Hattori & Seki eq. 36 and its
+// conversion to and from OpenCV's camera model.
+//
+// - zero distortion: interiorToOpenCV() is exact (fx = c / px, fy = c / py, cx = W / 2 + x0 / px,
+//   cy = H / 2 - y0 / py, zero coefficients, RMS ~ 0);
+// - small distortion: the fitted OpenCV coefficients agree with the first-order inversion of
+//   eq. 36 (derived below), with an error that is second order in the distortion;
+// - behaviour on two real cameras (a DBAT-like consumer camera and the metric camera of Table 2):
+//   pixels corrected by eq. 36 and distorted again by cv::projectPoints with the fitted model come
+//   back to the measured pixels within the returned RMS, and cv::undistortPoints reproduces the
+//   ideal points of eq. 36;
+// - round trips interiorToOpenCV -> interiorFromOpenCV and back;
+// - scale invariance in the pixel count (a 1e8-pixel-wide image: no int overflow in the grid);
+// - bad input: cv::Exception naming the field and the value.
+//
+// First-order inversion of eq. 36 (x, y photogrammetric, y up, image units; OpenCV's normalised
+// coordinates xn = x / c, yn = -y / c, y down). Eq. 36 corrects the measured point m into the
+// ideal one i: x_i = x_m (1 + K1 r^2 + K2 r^4 + K3 r^6) + P1 (r^2 + 2 x^2) + 2 P2 x y, and
+// y_i = y_m (1 + ...) + 2 P1 x y + P2 (r^2 + 2 y^2). OpenCV distorts the ideal point into the
+// measured one. To first order in the coefficients, m = i - (the correction at i); with
+// x = c xn, y = -c yn, r^2 = c^2 rn^2:
+//   xn_m = xn (1 - K1 c^2 rn^2 - K2 c^4 rn^4 - K3 c^6 rn^6) - P1 c (rn^2 + 2 xn^2) + 2 P2 c xn yn
+//   yn_m = yn (1 - ...) - 2 P1 c xn yn + P2 c (rn^2 + 2 yn^2)
+// and OpenCV's x_d = xn (1 + k1 rn^2 + k2 rn^4 + k3 rn^6) + 2 p1 xn yn + p2 (rn^2 + 2 xn^2),
+// y_d = yn (...) + p1 (rn^2 + 2 yn^2) + 2 p2 xn yn give
+//   k1 = -K1 c^2, k2 = -K2 c^4, k3 = -K3 c^6, p1 = P2 c, p2 = -P1 c
+// (c in image units: OpenCV's coefficients are dimensionless, eq. 36's in image units^-n), i.e.
+// K1 = -k1 / c^2, K2 = -k2 / c^4, P1 = -p2 / c, P2 = p1 / c. The neglected terms are products of
+// two coefficients (e.g. 3 K1^2 r^4 in the inversion of the radial term): with eps the largest
+// displacement of one term at the image corner relative to the radius (K1 s^2, P1 s, ...), the
+// relative error of each fitted coefficient is O(eps).
+//
+// Every comparison prints a "[ stats    ]" line.
+#include <gtest/gtest.h>
+
+#include "expect_throws.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bundle_model.hpp"
+#include "opencv2/resection/bundle.hpp"
+
+namespace {
+
+namespace rs = cv::resection;
+namespace bundle = cv::resection::bundle;
+using resection_test::expectThrows;
+
+void stats(const std::string& line) { std::cout << "[ stats    ] " << line << std::endl; }
+
+// ---- the cameras ------------------------------------------------------------------------------
+
+//! A consumer camera like DBAT's example (2272 x 1704 px of 3.1925 um, c = 7.3 mm).
+rs::InteriorOrientation consumerCamera()
+{
+    rs::InteriorOrientation io;
+    io.imageSize = cv::Size(2272, 1704);
+    io.pixelSize = cv::Vec2d(0.0031925, 0.0031925);
+    io.c = 7.3;
+    io.x0 = 0.041;
+    io.y0 = -0.027;
+    io.K1 = 3e-3;
+    io.K2 = -1e-4;
+    io.P1 = 1.2e-5;
+    io.P2 = -0.8e-5;
+    return io;
+}
+
+//! The metric camera of Hattori & Seki's Table 2 (23 cm format, here 9200 x 9200 px of 25 um).
+rs::InteriorOrientation metricCamera()
+{
+    rs::InteriorOrientation io;
+    io.imageSize = cv::Size(9200, 9200);
+    io.pixelSize = cv::Vec2d(0.025, 0.025);
+    io.c = 249.575;
+    io.x0 = -0.076;
+    io.y0 = -0.341;
+    io.K1 = -0.373e-7;
+    io.K2 = -0.136e-12;
+    io.P1 = 0.609e-6;
+    io.P2 = -0.291e-6;
+    return io;
+}
+
+rs::InteriorOrientation withoutDistortion(rs::InteriorOrientation io)
+{
+    io.K1 = io.K2 = io.K3 = io.P1 = io.P2 = 0;
+    return io;
+}
+
+// ---- eq. 36, written out here in the public units (independent of the library's packing) ------
+
+cv::Vec2d upp(const rs::InteriorOrientation& io)
+{
+    return io.pixelSize == cv::Vec2d(0, 0) ? cv::Vec2d(1, 1) : io.pixelSize;
+}
+
+//! Photogrammetric image coordinates (x right, y up, image centre) of a pixel.
+cv::Vec2d photo(const rs::InteriorOrientation& io, const cv::Point2d& px)
+{
+    const cv::Vec2d u = upp(io);
+    return cv::Vec2d((px.x - 0.5 * io.imageSize.width) * u[0],
+                     -(px.y - 0.5 * io.imageSize.height) * u[1]);
+}
+
+//! Eq. 36 (with K3, B1, B2) of a measured point, public coefficients.
+cv::Vec2d eq36(const rs::InteriorOrientation& io, const cv::Vec2d& m)
+{
+    const double xb = m[0] - io.x0, yb = m[1] - io.y0, r2 = xb * xb + yb * yb;
+    const double d = io.K1 * r2 + io.K2 * r2 * r2 + io.K3 * r2 * r2 * r2;
+    return cv::Vec2d(
+        xb + xb * d + io.P1 * (r2 + 2 * xb * xb) + 2 * io.P2 * xb * yb + io.B1 * xb + io.B2 * yb,
+        yb + yb * d + 2 * io.P1 * xb * yb + io.P2 * (r2 + 2 * yb * yb));
+}
+
+//! The ideal point of a measured pixel through the library's correctImagePoint (internal units).
+cv::Vec2d correctedByLibrary(const rs::InteriorOrientation& io, const cv::Point2d& px)
+{
+    double p[bundle::kInteriorSize];
+    bundle::packInterior(io, p);
+    const cv::Vec2d m = photo(io, px);
+    double xc = 0, yc = 0;
+    bundle::correctImagePoint(p, bundle::normalisingRadius(io), m[0], m[1], xc, yc);
+    return cv::Vec2d(xc, yc);
+}
+
+//! OpenCV's normalised ideal coordinates (y down) of a measured pixel under eq. 36.
+cv::Point2d idealNormalised(const rs::InteriorOrientation& io, const cv::Point2d& px)
+{
+    const cv::Vec2d i = correctedByLibrary(io, px);
+    return cv::Point2d(i[0] / io.c, -i[1] / io.c);
+}
+
+double halfDiagonal(const rs::InteriorOrientation& io)
+{
+    const cv::Vec2d u = upp(io);
+    return 0.5 * std::hypot(io.imageSize.width * u[0], io.imageSize.height * u[1]);
+}
+
+//! Test pixels: a 57 x 43 grid offset from the conversion grid (41 x 31), corners included.
+std::vector<cv::Point2d> testPixels(const cv::Size& size)
+{
+    std::vector<cv::Point2d> px;
+    for (int j = 0; j < 43; ++j)
+        for (int i = 0; i < 57; ++i)
+            px.emplace_back(size.width * (i / 56.0), size.height * (j / 42.0));
+    return px;
+}
+
+struct Fit
+{
+    double rms = 0;
+    cv::Matx33d K;
+    cv::Mat d;  // 1 x 5 (k1, k2, p1, p2, k3)
+};
+
+Fit toOpenCV(const rs::InteriorOrientation& io)
+{
+    Fit f;
+    cv::Mat K;
+    f.rms = rs::interiorToOpenCV(io, K, f.d);
+    EXPECT_EQ(K.rows, 3);
+    EXPECT_EQ(K.cols, 3);
+    EXPECT_EQ(K.type(), CV_64F);
+    EXPECT_EQ(f.d.total(), 5u);
+    EXPECT_EQ(f.d.type(), CV_64F);
+    K.copyTo(f.K);
+    return f;
+}
+
+double coefficient(const Fit& f, int k) { return f.d.at<double>(k); }
+
+//! RMS and maximum of point distances, pixels.
+struct Spread
+{
+    double rms = 0, max = 0;
+};
+
+Spread spread(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& b)
+{
+    Spread s;
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+        const double e = cv::norm(a[i] - b[i]);
+        s.rms += e * e;
+        s.max = std::max(s.max, e);
+    }
+    s.rms = std::sqrt(s.rms / (double)a.size());
+    return s;
+}
+
+//! cv::projectPoints of the ideal normalised points (camera at the origin, no rotation).
+std::vector<cv::Point2d> distortByOpenCV(const std::vector<cv::Point2d>& ideal, const Fit& f)
+{
+    std::vector<cv::Point3d> rays;
+    for (const auto& p : ideal)
+        rays.emplace_back(p.x, p.y, 1.0);
+    std::vector<cv::Point2d> out;
+    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), f.K, f.d, out);
+    return out;
+}
+
+//! Normalised points -> pixels through K (no distortion).
+std::vector<cv::Point2d> throughK(const std::vector<cv::Point2d>& n, const cv::Matx33d& K)
+{
+    std::vector<cv::Point2d> out;
+    for (const auto& p : n)
+        out.emplace_back(K(0, 0) * p.x + K(0, 1) * p.y + K(0, 2), K(1, 1) * p.y + K(1, 2));
+    return out;
+}
+
+// ---- eq. 36 itself ------------------------------------------------------------------------------
+
+TEST(BundleCamera, CorrectImagePointIsEq36InThePublicUnits)
+{
+    // packInterior scales the coefficients by the normalising radius; correctImagePoint must still
+    // be eq. 36 of the public coefficients (K3, B1, B2 included).
+    for (rs::InteriorOrientation io : {consumerCamera(), metricCamera()})
+    {
+        const double s = halfDiagonal(io);
+        EXPECT_NEAR(bundle::normalisingRadius(io), s, 1e-12 * s);
+        io.K3 = 0.02 / std::pow(s, 6);
+        io.B1 = 3e-4;
+        io.B2 = -2e-4;
+        double worst = 0;
+        for (const auto& px : testPixels(io.imageSize))
+        {
+            const cv::Vec2d expect = eq36(io, photo(io, px));
+            worst = std::max(worst, cv::norm(correctedByLibrary(io, px) - expect) / s);
+        }
+        EXPECT_LT(worst, 1e-14);
+        // and packInterior / unpackInterior are inverse to each other
+        double p[bundle::kInteriorSize];
+        bundle::packInterior(io, p);
+        rs::InteriorOrientation back;
+        back.imageSize = io.imageSize;
+        back.pixelSize = io.pixelSize;
+        bundle::unpackInterior(p, back);
+        const double a[] = {io.c, io.x0, io.y0, io.K1, io.K2, io.K3, io.P1, io.P2, io.B1, io.B2};
+        const double b[] = {back.c,  back.x0, back.y0, back.K1, back.K2,
+                            back.K3, back.P1, back.P2, back.B1, back.B2};
+        for (int k = 0; k < bundle::kInteriorSize; ++k)
+            EXPECT_NEAR(b[k], a[k], 1e-14 * std::abs(a[k])) << bundle::kInteriorNames[k];
+        stats(
+            cv::format("eq. 36 through correctImagePoint vs written out: max |difference| / s "
+                       "= %.3g",
+                       worst));
+    }
+}
+
+// ---- zero distortion: exact ---------------------------------------------------------------------
+
+TEST(BundleCamera, ZeroDistortionIsExact)
+{
+    rs::InteriorOrientation nonSquare = withoutDistortion(consumerCamera());
+    nonSquare.pixelSize = cv::Vec2d(0.0031925, 0.0033);
+    rs::InteriorOrientation pixels;  // image units: pixels
+    pixels.imageSize = cv::Size(640, 480);
+    pixels.c = 812.5;
+    pixels.x0 = 3.25;
+    pixels.y0 = -7.5;
+    for (const rs::InteriorOrientation& io : {withoutDistortion(consumerCamera()),
+                                              withoutDistortion(metricCamera()), nonSquare, pixels})
+    {
+        const Fit f = toOpenCV(io);
+        const cv::Vec2d u = upp(io);
+        const double W = io.imageSize.width, H = io.imageSize.height;
+        const double fx = io.c / u[0], fy = io.c / u[1];
+        EXPECT_NEAR(f.K(0, 0), fx, 1e-12 * fx);
+        EXPECT_NEAR(f.K(1, 1), fy, 1e-12 * fy);
+        EXPECT_NEAR(f.K(0, 2), W / 2 + io.x0 / u[0], 1e-12 * W);
+        EXPECT_NEAR(f.K(1, 2), H / 2 - io.y0 / u[1], 1e-12 * H);
+        EXPECT_EQ(f.K(0, 1), 0.0);
+        EXPECT_EQ(f.K(1, 0), 0.0);
+        EXPECT_EQ(f.K(2, 0), 0.0);
+        EXPECT_EQ(f.K(2, 1), 0.0);
+        EXPECT_EQ(f.K(2, 2), 1.0);
+        for (int k = 0; k < 5; ++k)
+            EXPECT_LT(std::abs(coefficient(f, k)), 1e-12) << "coefficient " << k;
+        EXPECT_LT(f.rms, 1e-9);
+        stats(cv::format(
+            "zero distortion %d x %d px: rms = %.3g px, coefficients (%g, %g, %g, %g, %g)",
+            io.imageSize.width, io.imageSize.height, f.rms, coefficient(f, 0), coefficient(f, 1),
+            coefficient(f, 2), coefficient(f, 3), coefficient(f, 4)));
+    }
+}
+
+TEST(BundleCamera, AffinityAndShearGoIntoTheCameraMatrix)
+{
+    // bundle.hpp: fx = c / ((1 + B1) px), skew fx B2; without distortion the fit stays exact.
+    rs::InteriorOrientation io = withoutDistortion(consumerCamera());
+    io.B1 = 2e-3;
+    io.B2 = -1e-3;
+    const Fit f = toOpenCV(io);
+    const double fx = io.c / ((1 + io.B1) * io.pixelSize[0]);
+    EXPECT_NEAR(f.K(0, 0), fx, 1e-12 * fx);
+    EXPECT_NEAR(f.K(0, 1), fx * io.B2, 1e-12 * fx);
+    EXPECT_NEAR(f.K(1, 1), io.c / io.pixelSize[1], 1e-12 * fx);
+    EXPECT_LT(f.rms, 1e-9);
+    // the pixel of an ideal point through that K is the measured pixel (eq. 36 with B1, B2)
+    std::vector<cv::Point2d> px = testPixels(io.imageSize), ideal;
+    for (const auto& p : px)
+        ideal.push_back(idealNormalised(io, p));
+    const Spread e = spread(throughK(ideal, f.K), px);
+    EXPECT_LT(e.max, 1e-9);
+    // and interiorFromOpenCV takes B1 from fy / fx and B2 from the skew
+    rs::InteriorOrientation back;
+    interiorFromOpenCV(f.K, f.d, io.imageSize, io.pixelSize, back);
+    EXPECT_NEAR(back.c, io.c, 1e-12 * io.c);
+    EXPECT_NEAR(back.B1, io.B1, 1e-12);
+    EXPECT_NEAR(back.B2, io.B2, 1e-12);
+}
+
+// ---- small distortion: the first-order conversion -----------------------------------------------
+
+struct FirstOrderError
+{
+    double worst = 0;  // largest relative error of k1, k2, k3, p1, p2
+    double k3Corner = 0;
+};
+
+FirstOrderError firstOrder(rs::InteriorOrientation io, double eps, bool withK3, bool print)
+{
+    const double s = halfDiagonal(io), c = io.c;
+    io.K1 = eps / (s * s);
+    io.K2 = -0.5 * eps / std::pow(s, 4);
+    io.K3 = withK3 ? 0.4 * eps / std::pow(s, 6) : 0.0;
+    io.P1 = 0.3 * eps / s;
+    io.P2 = -0.2 * eps / s;
+    const Fit f = toOpenCV(io);
+    const double expect[5] = {-io.K1 * c * c, -io.K2 * std::pow(c, 4), io.P2 * c, -io.P1 * c,
+                              -io.K3 * std::pow(c, 6)};
+    const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
+    FirstOrderError r;
+    std::string line = cv::format("eps %.0e%s: relative errors", eps, withK3 ? " (K3)" : "");
+    for (int k = 0; k < 5; ++k)
+    {
+        if (expect[k] == 0)
+            continue;
+        const double rel = std::abs(coefficient(f, k) / expect[k] - 1);
+        r.worst = std::max(r.worst, rel);
+        line += cv::format(" %s %.2e", names[k], rel);
+    }
+    // k3 when eq. 36 has no K3: its displacement at the corner (rn = s / c) is second order
+    const double rn = s / c;
+    r.k3Corner = std::abs(coefficient(f, 4)) * std::pow(rn, 6);
+    if (!withK3)
+        line += cv::format("; |k3| rn^6 at the corner %.2e", r.k3Corner);
+    line += cv::format("; fit rms %.2e px", f.rms);
+    if (print)
+        stats(line);
+    return r;
+}
+
+TEST(BundleCamera, SmallDistortionFollowsTheFirstOrderConversion)
+{
+    // The relative error of each coefficient is O(eps) (products of two coefficients neglected;
+    // e.g. k2 picks up 3 K1^2 c^4 from the inversion of the radial term, 6 eps relative here):
+    // measured 1 eps .. 7.7 eps for these two geometries, and 10x smaller for 10x smaller eps (the
+    // error is second order, not a sign or scale mistake, which would stay O(1)). The bound 20 eps
+    // leaves a margin of 2.6 over the worst measured value.
+    for (const rs::InteriorOrientation& io : {consumerCamera(), metricCamera()})
+    {
+        for (bool withK3 : {false, true})
+        {
+            double previous = 0;
+            for (double eps : {1e-3, 1e-4, 1e-5})
+            {
+                const FirstOrderError e = firstOrder(io, eps, withK3, true);
+                EXPECT_LT(e.worst, 20 * eps) << "eps " << eps;
+                if (!withK3)
+                {
+                    EXPECT_LT(e.k3Corner, 10 * eps * eps) << "eps " << eps;
+                }
+                if (previous > 0)  // second order: 10x smaller eps, ~10x smaller relative error
+                {
+                    EXPECT_LT(e.worst, 0.2 * previous) << "eps " << eps;
+                }
+                previous = e.worst;
+            }
+        }
+    }
+}
+
+TEST(BundleCamera, FirstOrderSignsOnTheImage)
+{
+    // The signs, seen on the image. Positive K1: eq. 36 moves the measured point outwards to
+    // correct it, so the measured point lies inside the ideal one (OpenCV's k1 < 0, barrel).
+    // Positive P1: on the x axis eq. 36 adds 3 P1 x^2 to x, so the measured point lies at -x of
+    // the ideal one. Positive P2: on the y axis (up) it adds 3 P2 y^2 to y, so the measured point
+    // lies below the ideal one (larger v).
+    rs::InteriorOrientation io = withoutDistortion(metricCamera());
+    const cv::Point2d onX(0.3, 0), up(0, -0.3);  // ideal normalised points (OpenCV: y down)
+    auto pixel = [](const Fit& f, const cv::Point2d& n) { return throughK({n}, f.K)[0]; };
+    io.K1 = 1e-8;
+    Fit f = toOpenCV(io);
+    EXPECT_LT(coefficient(f, 0), 0.0);
+    EXPECT_LT(distortByOpenCV({onX}, f)[0].x, pixel(f, onX).x);
+    io.K1 = 0;
+    io.P1 = 1e-6;
+    f = toOpenCV(io);
+    EXPECT_LT(coefficient(f, 3), 0.0);  // p2 = -P1 c
+    EXPECT_LT(distortByOpenCV({onX}, f)[0].x, pixel(f, onX).x);
+    EXPECT_NEAR(distortByOpenCV({onX}, f)[0].y, pixel(f, onX).y, 1e-6);
+    io.P1 = 0;
+    io.P2 = 1e-6;
+    f = toOpenCV(io);
+    EXPECT_GT(coefficient(f, 2), 0.0);  // p1 = P2 c
+    EXPECT_GT(distortByOpenCV({up}, f)[0].y, pixel(f, up).y);
+    EXPECT_NEAR(distortByOpenCV({up}, f)[0].x, pixel(f, up).x, 1e-6);
+}
+
+// ---- behaviour: OpenCV's functions with the fitted model ----------------------------------------
+
+struct Behaviour
+{
+    double fitRms = 0;
+    Spread reprojection, undistortDefault, undistortIterated;
+};
+
+Behaviour behaviour(const rs::InteriorOrientation& io)
+{
+    Behaviour b;
+    const Fit f = toOpenCV(io);
+    b.fitRms = f.rms;
+    const std::vector<cv::Point2d> measured = testPixels(io.imageSize);
+    std::vector<cv::Point2d> ideal;
+    for (const auto& px : measured)
+        ideal.push_back(idealNormalised(io, px));
+    // eq. 36 corrects, OpenCV's model distorts back
+    b.reprojection = spread(distortByOpenCV(ideal, f), measured);
+    // cv::undistortPoints on the measured pixels: eq. 36's ideal points (compared in pixels,
+    // through K), with OpenCV's default iterations and iterated to convergence
+    std::vector<cv::Point2d> und, undIter;
+    cv::undistortPoints(measured, und, f.K, f.d);
+    cv::undistortPoints(
+        measured, undIter, f.K, f.d, cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-15));
+    b.undistortDefault = spread(throughK(und, f.K), throughK(ideal, f.K));
+    b.undistortIterated = spread(throughK(undIter, f.K), throughK(ideal, f.K));
+    return b;
+}
+
+void checkBehaviour(const char* name, const rs::InteriorOrientation& io, double maxRms)
+{
+    const Behaviour b = behaviour(io);
+    stats(
+        cv::format("%s: fit rms %.3e px; eq. 36 then projectPoints: rms %.3e max %.3e px; "
+                   "undistortPoints vs eq. 36: rms %.3e max %.3e px (default iterations), "
+                   "rms %.3e max %.3e px (iterated)",
+                   name, b.fitRms, b.reprojection.rms, b.reprojection.max, b.undistortDefault.rms,
+                   b.undistortDefault.max, b.undistortIterated.rms, b.undistortIterated.max));
+    EXPECT_LT(b.fitRms, maxRms) << name;
+    // The test pixels are another grid over the same image: their RMS is the fit's within a few
+    // per cent; the worst pixel (a corner) a few times it.
+    EXPECT_LT(b.reprojection.rms, 1.5 * b.fitRms + 1e-9) << name;
+    EXPECT_LT(b.undistortIterated.rms, 1.5 * b.fitRms + 1e-9) << name;
+    // The misfit of the two models is largest in the image corners (the r^8 and higher terms of
+    // the inverted series that OpenCV's k1, k2, k3 cannot follow): there 7-10 times the RMS.
+    EXPECT_LT(b.reprojection.max, 15 * b.fitRms + 1e-9) << name;
+    EXPECT_LT(b.undistortIterated.max, 15 * b.fitRms + 1e-9) << name;
+    // OpenCV's default undistortPoints (5 fixed-point iterations) suffices for these cameras
+    EXPECT_LT(b.undistortDefault.rms, 1.5 * b.fitRms + 1e-9) << name;
+}
+
+TEST(BundleCamera, ConsumerCameraThroughOpenCV)
+{
+    // K1 s^2 = 0.06, K2 s^4 = -0.04: eq. 36 and OpenCV's model differ by a few hundredths of a
+    // pixel (measured 0.039 px RMS, 0.4 px in the corners).
+    checkBehaviour("consumer camera (DBAT-like)", consumerCamera(), 0.1);
+}
+
+TEST(BundleCamera, MetricCameraThroughOpenCV)
+{
+    // Table 2: 6 px of radial distortion at the corner; the two models agree to ~1e-3 px RMS
+    // (measured 8e-4 px, 6e-3 px in the corners).
+    checkBehaviour("metric camera (Table 2)", metricCamera(), 1e-3);
+}
+
+TEST(BundleCamera, MetricCameraTable2FirstOrder)
+{
+    // The paper's own coefficients are small (K1 s^2 = -1e-3, K2 s^4 = -1e-4, P1 s = 1e-4): the
+    // first-order conversion holds, each term's displacement at the corner (rn = s / c) to a few
+    // eps^2 of the radius. K2 is so small that 3 K1^2 c^4, the second-order term of the inverted
+    // radial series x_m = x_i (1 - K1 r^2 + (3 K1^2 - K2) r^4 - ...), is 3 % of k2: with it, k2
+    // agrees to 0.1 %.
+    const rs::InteriorOrientation io = metricCamera();
+    const Fit f = toOpenCV(io);
+    const double c = io.c, s = halfDiagonal(io), rn = s / c;
+    const double eps = std::abs(io.K1) * s * s;
+    const double expect[5] = {-io.K1 * c * c, -io.K2 * std::pow(c, 4), io.P2 * c, -io.P1 * c, 0};
+    const int power[5] = {2, 4, 1, 1, 6};  // displacement of each term / radius: coefficient rn^n
+    std::string line = "Table 2 camera: fitted (first order):";
+    for (int k = 0; k < 5; ++k)
+    {
+        EXPECT_LT(std::abs(coefficient(f, k) - expect[k]) * std::pow(rn, power[k]), 5 * eps * eps)
+            << "coefficient " << k;
+        line += cv::format(" %.6e (%.6e)", coefficient(f, k), expect[k]);
+    }
+    const double k2second = (3 * io.K1 * io.K1 - io.K2) * std::pow(c, 4);
+    EXPECT_NEAR(coefficient(f, 1), k2second, 2e-3 * k2second);
+    stats(line + cv::format("; k2 to second order %.6e (%.2e relative)", k2second,
+                            coefficient(f, 1) / k2second - 1));
+}
+
+// ---- round trips --------------------------------------------------------------------------------
+
+//! RMS over the test pixels of the difference of two interior orientations' ideal points, px.
+double idealDifference(const rs::InteriorOrientation& a, const rs::InteriorOrientation& b)
+{
+    double sum = 0;
+    const std::vector<cv::Point2d> px = testPixels(a.imageSize);
+    const cv::Vec2d u = upp(a);
+    for (const auto& p : px)
+    {
+        const cv::Vec2d e = correctedByLibrary(a, p) - correctedByLibrary(b, p);
+        sum += std::pow(e[0] / u[0], 2) + std::pow(e[1] / u[1], 2);
+    }
+    return std::sqrt(sum / (double)px.size());
+}
+
+TEST(BundleCamera, RoundTripToOpenCVAndBack)
+{
+    struct Case
+    {
+        const char* name;
+        rs::InteriorOrientation io;
+    };
+    rs::InteriorOrientation pixels = consumerCamera();  // the same camera in pixel units
+    {
+        const double px = pixels.pixelSize[0];
+        pixels.pixelSize = cv::Vec2d(0, 0);
+        pixels.c /= px;
+        pixels.x0 /= px;
+        pixels.y0 /= px;
+        pixels.K1 *= px * px;
+        pixels.K2 *= std::pow(px, 4);
+        pixels.P1 *= px;
+        pixels.P2 *= px;
+    }
+    for (const Case& t : {Case{"consumer", consumerCamera()}, Case{"metric", metricCamera()},
+                          Case{"consumer, pixel units", pixels}})
+    {
+        const rs::InteriorOrientation& io = t.io;
+        const Fit f = toOpenCV(io);
+        rs::InteriorOrientation back;
+        const double rms = rs::interiorFromOpenCV(f.K, f.d, io.imageSize, io.pixelSize, back);
+        EXPECT_EQ(back.imageSize, io.imageSize);
+        EXPECT_EQ(back.pixelSize, io.pixelSize);
+        EXPECT_NEAR(back.c, io.c, 1e-12 * io.c) << t.name;
+        EXPECT_NEAR(back.x0, io.x0, 1e-12 * io.c) << t.name;
+        EXPECT_NEAR(back.y0, io.y0, 1e-12 * io.c) << t.name;
+        EXPECT_NEAR(back.B1, 0.0, 1e-15) << t.name;
+        EXPECT_NEAR(back.B2, 0.0, 1e-15) << t.name;
+        // eq. 36 of the result against the original: within the two fits' RMS
+        const double diff = idealDifference(io, back);
+        EXPECT_LT(diff, 3 * (f.rms + rms) + 1e-9) << t.name;
+        // and back to OpenCV: the same camera matrix and a model within the fits' RMS
+        const Fit f2 = toOpenCV(back);
+        EXPECT_LT(cv::norm(cv::Mat(f2.K), cv::Mat(f.K), cv::NORM_INF), 1e-9 * f.K(0, 0));
+        std::vector<cv::Point2d> ideal;
+        const std::vector<cv::Point2d> px = testPixels(io.imageSize);
+        for (const auto& p : px)
+            ideal.push_back(idealNormalised(io, p));
+        const Spread e = spread(distortByOpenCV(ideal, f2), distortByOpenCV(ideal, f));
+        EXPECT_LT(e.rms, 3 * (f.rms + rms + f2.rms) + 1e-9) << t.name;
+        stats(cv::format(
+            "round trip %s: rms to OpenCV %.3e, back %.3e, again %.3e px; eq. 36 "
+            "of the result vs the original: rms %.3e px; OpenCV models: rms %.3e "
+            "px; K1 %.6e -> %.6e, K2 %.6e -> %.6e, K3 0 -> %.3e",
+            t.name, f.rms, rms, f2.rms, diff, e.rms, io.K1, back.K1, io.K2, back.K2, back.K3));
+    }
+}
+
+TEST(BundleCamera, RoundTripFromOpenCV)
+{
+    // An OpenCV calibration (k1, k2, p1, p2, k3 of a wide-angle webcam, in pixels) -> eq. 36 ->
+    // OpenCV: the same camera matrix and the same distortion within the fits' RMS.
+    const cv::Matx33d K(1180.0, 0, 655.5, 0, 1180.0, 361.25, 0, 0, 1);
+    const cv::Mat d = (cv::Mat_<double>(1, 5) << -0.21, 0.09, 4e-4, -2.5e-4, -0.015);
+    const cv::Size size(1280, 720);
+    for (const cv::Vec2d& pixelSize : {cv::Vec2d(0, 0), cv::Vec2d(0.003, 0.003)})
+    {
+        rs::InteriorOrientation io;
+        const double rms = rs::interiorFromOpenCV(K, d, size, pixelSize, io);
+        const double u = pixelSize[0] > 0 ? pixelSize[0] : 1.0;
+        EXPECT_NEAR(io.c, 1180.0 * u, 1e-9 * io.c);
+        EXPECT_NEAR(io.x0, (655.5 - 640) * u, 1e-9 * io.c);
+        EXPECT_NEAR(io.y0, -(361.25 - 360) * u, 1e-9 * io.c);
+        // first order: K1 = -k1 / c^2, P1 = -p2 / c, P2 = p1 / c (k1 rn^2 = 0.08 at the corner:
+        // 20 % from the higher orders and K2, K3 correlated: only the signs and magnitudes)
+        EXPECT_GT(io.K1, 0.0);  // k1 < 0 (barrel): eq. 36 moves the points outwards
+        EXPECT_NEAR(io.K1, 0.21 / std::pow(io.c, 2), 0.3 * 0.21 / std::pow(io.c, 2));
+        EXPECT_NEAR(io.P1, 2.5e-4 / io.c, 0.3 * 2.5e-4 / io.c);
+        EXPECT_NEAR(io.P2, 4e-4 / io.c, 0.3 * 4e-4 / io.c);
+        const Fit f = toOpenCV(io);
+        EXPECT_LT(cv::norm(cv::Mat(f.K), cv::Mat(K), cv::NORM_INF), 1e-9 * K(0, 0));
+        const std::vector<cv::Point2d> px = testPixels(size);
+        std::vector<cv::Point2d> n;
+        cv::undistortPoints(
+            px, n, K, d, cv::noArray(), cv::noArray(),
+            cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-15));
+        Fit original;
+        original.K = K;
+        original.d = d;
+        const Spread e = spread(distortByOpenCV(n, f), distortByOpenCV(n, original));
+        EXPECT_LT(e.rms, 3 * (rms + f.rms)) << pixelSize;
+        stats(
+            cv::format("from OpenCV (pixel size %g): rms %.3e px, back %.3e px; OpenCV "
+                       "models: rms %.3e max %.3e px",
+                       pixelSize[0], rms, f.rms, e.rms, e.max));
+    }
+}
+
+TEST(BundleCamera, InteriorFromBlockCamera)
+{
+    rs::BlockCamera cam;
+    cam.imageSize = cv::Size(2272, 1704);
+    cam.pixelSize = cv::Vec2d(0.0031925, 0.0031925);
+    cam.principalDistance = 7.3;
+    rs::InteriorOrientation io = rs::interiorFromBlockCamera(cam);
+    EXPECT_EQ(io.imageSize, cam.imageSize);
+    EXPECT_EQ(io.pixelSize, cam.pixelSize);
+    EXPECT_EQ(io.c, 7.3);
+    const double zero[] = {io.x0, io.y0, io.K1, io.K2, io.K3, io.P1, io.P2, io.B1, io.B2};
+    for (double v : zero)
+        EXPECT_EQ(v, 0.0);
+    cam.principalPoint = cv::Point2d(1150.5, 840.25);  // pixels, y down
+    io = rs::interiorFromBlockCamera(cam);
+    EXPECT_NEAR(io.x0, (1150.5 - 1136) * 0.0031925, 1e-15);
+    EXPECT_NEAR(io.y0, -(840.25 - 852) * 0.0031925, 1e-15);
+    const Fit f = toOpenCV(io);
+    EXPECT_NEAR(f.K(0, 2), 1150.5, 1e-9);
+    EXPECT_NEAR(f.K(1, 2), 840.25, 1e-9);
+    EXPECT_NEAR(f.K(0, 0), 7.3 / 0.0031925, 1e-9);
+}
+
+// ---- scale invariance in the pixel count ---------------------------------------------------------
+
+TEST(BundleCamera, PixelCountScaleInvariance)
+{
+    // The same physical camera sampled 5e4 times finer (1.1e8 x 8.5e7 pixels): the distortion
+    // coefficients are the same and the RMS (pixels) 5e4 times larger. (The conversion grid must
+    // not overflow int: 1.1e8 * 40 > 2^31.)
+    const rs::InteriorOrientation io = consumerCamera();
+    const int k = 50000;
+    rs::InteriorOrientation fine = io;
+    fine.imageSize = cv::Size(io.imageSize.width * k, io.imageSize.height * k);
+    fine.pixelSize = io.pixelSize / k;
+    const Fit a = toOpenCV(io), b = toOpenCV(fine);
+    for (int i = 0; i < 5; ++i)
+        EXPECT_NEAR(coefficient(b, i), coefficient(a, i), 1e-6 * std::abs(coefficient(a, i)))
+            << "coefficient " << i;
+    EXPECT_NEAR(b.rms, k * a.rms, 1e-6 * k * a.rms);
+    EXPECT_NEAR(b.K(0, 0), k * a.K(0, 0), 1e-9 * k * a.K(0, 0));
+    rs::InteriorOrientation back;
+    const double rms = rs::interiorFromOpenCV(b.K, b.d, fine.imageSize, fine.pixelSize, back);
+    EXPECT_LT(idealDifference(fine, back), 3 * (b.rms + rms));
+    stats(cv::format("x%d pixels: rms %.6e px (x1: %.6e px)", k, b.rms, a.rms));
+}
+
+// ---- bad input ----------------------------------------------------------------------------------
+
+TEST(BundleCamera, BadInteriorOrientationNamesTheFieldAndTheValue)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    struct Bad
+    {
+        const char* what;
+        rs::InteriorOrientation io;
+        const char* fragment;
+    };
+    std::vector<Bad> bad;
+    auto add = [&](const char* what, auto spoil, const char* fragment) {
+        rs::InteriorOrientation io = consumerCamera();
+        spoil(io);
+        bad.push_back({what, io, fragment});
+    };
+    using IO = rs::InteriorOrientation;
+    add(
+        "zero width", [](IO& io) { io.imageSize = cv::Size(0, 1704); }, "imageSize = 0 x 1704");
+    add(
+        "negative height", [](IO& io) { io.imageSize = cv::Size(2272, -5); },
+        "imageSize = 2272 x -5");
+    add(
+        "empty size", [](IO& io) { io.imageSize = cv::Size(); }, "imageSize = 0 x 0");
+    add(
+        "c = 0", [](IO& io) { io.c = 0; }, "c = 0");
+    add(
+        "c < 0", [](IO& io) { io.c = -7.3; }, "c = -7.3");
+    add(
+        "c NaN", [&](IO& io) { io.c = nan; }, "c = nan");
+    add(
+        "x0 inf", [&](IO& io) { io.x0 = inf; }, "x0 = inf");
+    add(
+        "y0 NaN", [&](IO& io) { io.y0 = nan; }, "y0 = nan");
+    add(
+        "K1 NaN", [&](IO& io) { io.K1 = nan; }, "K1 = nan");
+    add(
+        "K2 -inf", [&](IO& io) { io.K2 = -inf; }, "K2 = -inf");
+    add(
+        "K3 NaN", [&](IO& io) { io.K3 = nan; }, "K3 = nan");
+    add(
+        "P1 NaN", [&](IO& io) { io.P1 = nan; }, "P1 = nan");
+    add(
+        "P2 inf", [&](IO& io) { io.P2 = inf; }, "P2 = inf");
+    add(
+        "B1 NaN", [&](IO& io) { io.B1 = nan; }, "B1 = nan");
+    add(
+        "B2 NaN", [&](IO& io) { io.B2 = nan; }, "B2 = nan");
+    add(
+        "B1 -1", [](IO& io) { io.B1 = -1; }, "B1 = -1");
+    add(
+        "pixel size negative", [](IO& io) { io.pixelSize = cv::Vec2d(-0.0031925, 0.0031925); },
+        "pixelSize = (-0.0031925, 0.0031925)");
+    add(
+        "pixel size half zero", [](IO& io) { io.pixelSize = cv::Vec2d(0, 0.0031925); },
+        "pixelSize = (0, 0.0031925)");
+    add(
+        "pixel size NaN", [&](IO& io) { io.pixelSize = cv::Vec2d(nan, 0.0031925); },
+        "pixelSize = (nan, 0.0031925)");
+    add(
+        "pixel size inf", [&](IO& io) { io.pixelSize = cv::Vec2d(0.0031925, inf); },
+        "pixelSize = (0.0031925, inf)");
+    for (const Bad& b : bad)
+    {
+        cv::Mat K, d;
+        expectThrows([&] { rs::interiorToOpenCV(b.io, K, d); }, cv::Error::StsBadArg,
+                     std::string("io.") + b.fragment, b.what);
+    }
+}
+
+TEST(BundleCamera, BadBlockCameraNamesTheFieldAndTheValue)
+{
+    rs::BlockCamera cam;
+    cam.imageSize = cv::Size(2272, 1704);
+    cam.pixelSize = cv::Vec2d(0.0031925, 0.0031925);
+    cam.principalDistance = 7.3;
+    rs::BlockCamera c = cam;
+    c.principalDistance = 0;
+    expectThrows([&] { rs::interiorFromBlockCamera(c); }, cv::Error::StsBadArg, "= 0",
+                 "principalDistance 0");
+    c = cam;
+    c.imageSize = cv::Size(-1, 10);
+    expectThrows([&] { rs::interiorFromBlockCamera(c); }, cv::Error::StsBadArg,
+                 "imageSize = -1 x 10", "negative image width");
+    c = cam;
+    c.pixelSize = cv::Vec2d(-1, -1);
+    expectThrows([&] { rs::interiorFromBlockCamera(c); }, cv::Error::StsBadArg,
+                 "pixelSize = (-1, -1)", "negative pixel size");
+    c = cam;
+    c.principalPoint = cv::Point2d(std::numeric_limits<double>::quiet_NaN(), 3);
+    expectThrows([&] { rs::interiorFromBlockCamera(c); }, cv::Error::StsBadArg, "nan",
+                 "NaN principal point");
+}
+
+TEST(BundleCamera, BadOpenCVModelNamesTheArgumentAndTheValue)
+{
+    const cv::Matx33d K(2286.6, 0, 1148.8, 0, 2286.6, 860.5, 0, 0, 1);
+    const cv::Mat d = (cv::Mat_<double>(1, 5) << -0.1, 0.05, 1e-4, -1e-4, 0);
+    const cv::Size size(2272, 1704);
+    const cv::Vec2d px(0.0031925, 0.0031925);
+    rs::InteriorOrientation io;
+    expectThrows([&] { rs::interiorFromOpenCV(K, d, cv::Size(0, 1704), px, io); },
+                 cv::Error::StsBadArg, "imageSize = 0 x 1704", "zero image width");
+    expectThrows([&] { rs::interiorFromOpenCV(K, d, size, cv::Vec2d(-1, 0.003), io); },
+                 cv::Error::StsBadArg, "pixelSize = (-1, 0.003)", "negative pixel size");
+    expectThrows([&] { rs::interiorFromOpenCV(K, d, size, cv::Vec2d(0.003, NAN), io); },
+                 cv::Error::StsBadArg, "pixelSize = (0.003, nan)", "NaN pixel size");
+    cv::Matx33d bad = K;
+    bad(0, 0) = -5;
+    expectThrows([&] { rs::interiorFromOpenCV(bad, d, size, px, io); }, cv::Error::StsBadArg,
+                 "cameraMatrix: fx", "negative fx");
+    bad = K;
+    bad(1, 2) = NAN;
+    expectThrows([&] { rs::interiorFromOpenCV(bad, d, size, px, io); }, cv::Error::StsBadArg,
+                 "cameraMatrix", "NaN cy");
+    expectThrows([&] { rs::interiorFromOpenCV(cv::Mat::eye(2, 2, CV_64F), d, size, px, io); },
+                 cv::Error::StsBadSize, "cameraMatrix is 2x2", "2x2 camera matrix");
+    expectThrows([&] { rs::interiorFromOpenCV(K, cv::Mat::zeros(1, 3, CV_64F), size, px, io); },
+                 cv::Error::StsBadSize, "distCoeffs has 3 elements", "3 coefficients");
+    cv::Mat dn = d.clone();
+    dn.at<double>(2) = NAN;
+    expectThrows([&] { rs::interiorFromOpenCV(K, dn, size, px, io); }, cv::Error::StsBadArg,
+                 "distCoeffs", "NaN coefficient");
+    // an empty distCoeffs is no distortion (up to rounding: each term < 1e-12 of the radius)
+    EXPECT_LT(rs::interiorFromOpenCV(K, cv::noArray(), size, px, io), 1e-9);
+    const double s = halfDiagonal(io);
+    EXPECT_LT(std::abs(io.K1) * s * s, 1e-12);
+    EXPECT_LT(std::abs(io.K2) * std::pow(s, 4), 1e-12);
+    EXPECT_LT(std::abs(io.K3) * std::pow(s, 6), 1e-12);
+    EXPECT_LT(std::abs(io.P1) * s, 1e-12);
+    EXPECT_LT(std::abs(io.P2) * s, 1e-12);
+}
+
+}  // namespace

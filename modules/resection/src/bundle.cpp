@@ -8,6 +8,9 @@
 #include <cmath>
 
 #include <opencv2/calib3d.hpp>
+#ifdef RESECTION_HAVE_CERES
+#include <ceres/rotation.h>
+#endif
 
 #include "angles_core.hpp"
 #include "bundle_network.hpp"
@@ -72,11 +75,19 @@ BundleReport::BundleReport()
 namespace bundle {
 namespace {
 
+//! R (world -> camera) of a Rodrigues vector, by the same formula as the solver's rotation (Ceres'
+//! angle-axis; cv::Rodrigues differs from it, and between calls, in the last bits).
+Matx33d rotationOf(const Vec3d& rvec)
+{
+    Matx33d R;
+    ceres::AngleAxisToRotationMatrix(rvec.val, ceres::RowMajorAdapter3x3(R.val));
+    return R;
+}
+
 //! M = R^T F of the angles (block.hpp) for the Rodrigues vector of R (world -> camera).
 Eigen::Matrix3d photogrammetricRotation(const Vec3d& rvec)
 {
-    Matx33d R;
-    Rodrigues(rvec, R);
+    const Matx33d R = rotationOf(rvec);
     Eigen::Matrix3d M;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
@@ -194,7 +205,7 @@ void writeImages(const Network& net, const Precisions& pr, double scale, int ang
         const double* pose = net.pose[k].data();
         img.adjusted = true;
         img.camera = net.imageCamera[k];
-        Rodrigues(Vec3d(pose[0], pose[1], pose[2]), img.R);
+        img.R = rotationOf(Vec3d(pose[0], pose[1], pose[2]));
         img.centre = Vec3d(pose[3], pose[4], pose[5]);
         anglesOf(pose, pr.computed ? pr.pose[k].data() : nullptr, scale, angleOrder, img);
     }

@@ -309,10 +309,10 @@ void checkOptions(const BundleOptions& o)
         bad("calibrate", o.calibrate, "a combination of InteriorParameter bits");
     if (o.datum < BUNDLE_DATUM_AUTO || o.datum > BUNDLE_DATUM_FREE)
         bad("datum", o.datum, "a BundleDatum");
-    if (!(o.controlSigma >= 0 && std::isfinite(o.controlSigma)))
+    if (!(o.controlSigma >= 0 && o.controlSigma <= 1e150))
         bad("controlSigma", o.controlSigma, "0 (fixed) or a positive finite sigma");
-    if (!(o.imageSigma > 0 && std::isfinite(o.imageSigma)))
-        bad("imageSigma", o.imageSigma, "a positive finite sigma (pixels)");
+    if (!(o.imageSigma >= 1e-6 && o.imageSigma <= 1e6))
+        bad("imageSigma", o.imageSigma, "a sigma in [1e-6, 1e6] pixels");
     if (o.loss < BUNDLE_LOSS_NONE || o.loss > BUNDLE_LOSS_CAUCHY)
         bad("loss", o.loss, "a BundleLoss");
     if (!std::isfinite(o.lossScale))

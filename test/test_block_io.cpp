@@ -32,6 +32,7 @@
 #include "opencv2/resection/angles.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
+#include "test_files.hpp"
 
 namespace {
 
@@ -40,34 +41,9 @@ namespace fs = std::filesystem;
 
 // ---- fixtures -----------------------------------------------------------------------------------
 
-// A fresh directory per test, removed afterwards.
-class TempDir
-{
-public:
-    TempDir()
-    {
-        const ::testing::TestInfo* t = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = fs::temp_directory_path() / ("resection_block_io_" + std::to_string(::getpid()) +
-                                             "_" + t->test_suite_name() + "_" + t->name());
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    fs::path path_;
-};
-
-std::string slurp(const std::string& path)
-{
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-void spit(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+using resection_test::slurp;
+using resection_test::spit;
+using resection_test::TempDir;
 
 int countOf(const std::string& text, const std::string& needle)
 {
@@ -819,14 +795,7 @@ TEST(BlockIo, ColmapRejectsNamesWithSpacesAndNonRotations)
 // ---- the command-line program ------------------------------------------------------------------
 
 #ifdef RESECTION_BLOCK_APP
-// Runs the program with `args`, stderr to `log`; the exit code.
-int runApp(const std::string& args, const std::string& log)
-{
-    const std::string command = std::string("'") + RESECTION_BLOCK_APP + "' " + args + " 2> '" +
-                                log + "' > '" + log + ".out'";
-    const int status = std::system(command.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+const auto runApp = resection_test::runBlockApp;
 #endif
 
 TEST(BlockIoCli, UsageHelpAndBadInput)

@@ -1,6 +1,7 @@
 // This file is part of the resection module (OpenCV-contrib style).
 // The shared internals of the block files (block_io.hpp, doc/block_io.md): the block file
-// (block_io.cpp), the result file (block_result_io.cpp) and the COLMAP model (colmap_export.cpp).
+// (block_io.cpp), the result file (block_result_io.cpp), the COLMAP model (colmap_export.cpp) and
+// the files of the bundle adjustment (bundle_io.cpp).
 // Internal, not exported. Every error names the function, the file (or argument), the key and the
 // offending value.
 #ifndef OPENCV_RESECTION_BLOCK_IO_DETAIL_HPP
@@ -8,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,30 @@ void checkNames(const std::vector<String>& names, int imageCount, const Ctx& c);
 //! The outputs of orientBlock() as doubles: ids (N), points (3N), rays (N; zeros when absent).
 void readPointOutputs(InputArray pointIds, InputArray points, InputArray rays, const Ctx& c,
                       std::vector<double>& ids, std::vector<double>& xyz, std::vector<double>& ray);
+
+// ---- COLMAP text model (colmap_export.cpp) ---------------------------------------------------
+
+//! A photograph of a COLMAP model: written when oriented, with CAMERA_ID camera + 1.
+struct ColmapView
+{
+    bool oriented = false;
+    Matx33d R;     //!< world -> camera (OpenCV axes)
+    Vec3d centre;  //!< projection centre
+    int camera = 0;
+};
+
+//! The pixel of a point x_cam = R (X - C) (x_cam[2] > 0) on the camera of photograph `image`.
+using ColmapProjector = std::function<Point2d(int image, const Vec3d& xCam)>;
+
+/** cameras.txt (one line "MODEL WIDTH HEIGHT PARAMS..." per camera, CAMERA_ID = index + 1),
+images.txt and points3D.txt in `directory` (created if missing); observations farther than
+`threshold` pixels from their projection (threshold > 0) are not in the tracks. Errors are
+reported as "<function>: ...". */
+void writeColmapFiles(const char* function, const String& directory, const Mat& obs,
+                      const std::vector<std::string>& cameraLines,
+                      const std::vector<ColmapView>& views, const std::vector<String>& names,
+                      const std::vector<double>& ids, const std::vector<double>& xyz,
+                      double threshold, const ColmapProjector& project);
 
 }  // namespace blockio
 }  // namespace resection

@@ -96,14 +96,14 @@ std::ostringstream textStream()
     return s;
 }
 
-void writeText(const std::filesystem::path& path, const std::string& text)
+void writeText(const char* function, const std::filesystem::path& path, const std::string& text)
 {
     std::ofstream f(path, std::ios::binary);
     f << text;
     f.close();
     if (!f)
         CV_Error(Error::StsError,
-                 format("writeColmapModel: cannot write the file '%s'", path.string().c_str()));
+                 format("%s: cannot write the file '%s'", function, path.string().c_str()));
 }
 
 // One observation in the COLMAP model: its POINT3D_ID (-1: none) and squared reprojection error.
@@ -123,9 +123,9 @@ struct ColmapTracks
     std::vector<double> sumError2;                        // per point
 };
 
-ColmapTracks colmapTracks(const Mat& obs, const std::vector<BlockCamera>& cameras,
-                          const std::vector<BlockImage>& images, const std::vector<double>& ids,
-                          const std::vector<double>& xyz, double threshold, long long idOffset)
+ColmapTracks colmapTracks(const Mat& obs, const std::vector<ColmapView>& images,
+                          const std::vector<double>& ids, const std::vector<double>& xyz,
+                          double threshold, long long idOffset, const ColmapProjector& project)
 {
     std::unordered_map<long long, int> pointIndex;
     for (int k = 0; k < static_cast<int>(ids.size()); ++k)
@@ -140,7 +140,6 @@ ColmapTracks colmapTracks(const Mat& obs, const std::vector<BlockCamera>& camera
         const int i = static_cast<int>(o[0]);
         if (!images[i].oriented)
             continue;
-        const BlockCamera& cam = cameras[cameras.size() == 1 ? 0 : i];
         Colmap2D p{r, -1, 0.0};
         const auto it = pointIndex.find(static_cast<long long>(o[1]));
         if (it != pointIndex.end())
@@ -148,11 +147,8 @@ ColmapTracks colmapTracks(const Mat& obs, const std::vector<BlockCamera>& camera
             const int k = it->second;
             const Vec3d X(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
             const Vec3d x = images[i].R * (X - images[i].centre);  // x_cam = R (X - C)
-            const Vec2d f = focalPixels(cam);
-            const Point2d pp = principalPixels(cam);
-            const double u = f[0] * x[0] / x[2] + pp.x;
-            const double v = f[1] * x[1] / x[2] + pp.y;
-            const double e2 = (u - o[2]) * (u - o[2]) + (v - o[3]) * (v - o[3]);
+            const Point2d uv = x[2] > 0 ? project(i, x) : Point2d();
+            const double e2 = (uv.x - o[2]) * (uv.x - o[2]) + (uv.y - o[3]) * (uv.y - o[3]);
             if (x[2] > 0 && std::isfinite(e2) && (threshold <= 0 || e2 <= threshold * threshold))
             {
                 p.point3D = static_cast<long long>(ids[k]) + idOffset;
@@ -166,33 +162,37 @@ ColmapTracks colmapTracks(const Mat& obs, const std::vector<BlockCamera>& camera
     return t;
 }
 
-std::string colmapCameras(const std::vector<BlockCamera>& distinct)
+std::string colmapCameras(const std::vector<std::string>& lines)
 {
     std::ostringstream s = textStream();
     s << "# Camera list with one line of data per camera:\n"
       << "#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n"
-      << "# Number of cameras: " << distinct.size() << "\n";
-    for (size_t k = 0; k < distinct.size(); ++k)
-    {
-        const BlockCamera& cam = distinct[k];
-        const Vec2d f = focalPixels(cam);
-        s << k + 1 << (f[0] == f[1] ? " SIMPLE_PINHOLE " : " PINHOLE ") << cam.imageSize.width
-          << " " << cam.imageSize.height << " " << f[0];
-        if (f[0] != f[1])
-            s << " " << f[1];
-        const Point2d pp = principalPixels(cam);
-        s << " " << pp.x << " " << pp.y << "\n";
-    }
+      << "# Number of cameras: " << lines.size() << "\n";
+    for (size_t k = 0; k < lines.size(); ++k)
+        s << k + 1 << " " << lines[k] << "\n";
     return s.str();
 }
 
-std::string colmapImages(const Mat& obs, const std::vector<BlockImage>& images,
-                         const std::vector<String>& names, const std::vector<int>& cameraOf,
-                         const ColmapTracks& t)
+//! The line of a distortion-free camera: SIMPLE_PINHOLE f cx cy, or PINHOLE fx fy cx cy.
+std::string pinholeLine(const BlockCamera& cam)
+{
+    std::ostringstream s = textStream();
+    const Vec2d f = focalPixels(cam);
+    s << (f[0] == f[1] ? "SIMPLE_PINHOLE " : "PINHOLE ") << cam.imageSize.width << " "
+      << cam.imageSize.height << " " << f[0];
+    if (f[0] != f[1])
+        s << " " << f[1];
+    const Point2d pp = principalPixels(cam);
+    s << " " << pp.x << " " << pp.y;
+    return s.str();
+}
+
+std::string colmapImages(const Mat& obs, const std::vector<ColmapView>& images,
+                         const std::vector<String>& names, const ColmapTracks& t)
 {
     std::ostringstream s = textStream();
     const long oriented = std::count_if(images.begin(), images.end(),
-                                        [](const BlockImage& im) { return im.oriented; });
+                                        [](const ColmapView& im) { return im.oriented; });
     s << "# Image list with two lines of data per image:\n"
       << "#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n"
       << "#   POINTS2D[] as (X, Y, POINT3D_ID)\n"
@@ -204,7 +204,7 @@ std::string colmapImages(const Mat& obs, const std::vector<BlockImage>& images,
         const Vec4d q = rotationToQuaternion(images[i].R);
         const Vec3d tr = -(images[i].R * images[i].centre);  // t = -R C
         s << i + 1 << " " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << " " << tr[0]
-          << " " << tr[1] << " " << tr[2] << " " << cameraOf[i] + 1 << " "
+          << " " << tr[1] << " " << tr[2] << " " << images[i].camera + 1 << " "
           << imageName(names, static_cast<int>(i)) << "\n";
         // The block's pixel origin is the top-left image corner, as COLMAP's: x, y unchanged.
         for (size_t j = 0; j < t.points2D[i].size(); ++j)
@@ -243,7 +243,7 @@ std::string colmapPoints(const std::vector<double>& ids, const std::vector<doubl
     return s.str();
 }
 
-void checkColmapImages(const std::vector<BlockImage>& images, const std::vector<String>& names,
+void checkColmapImages(const std::vector<ColmapView>& images, const std::vector<String>& names,
                        const Ctx& c)
 {
     for (size_t i = 0; i < images.size(); ++i)
@@ -264,6 +264,29 @@ void checkColmapImages(const std::vector<BlockImage>& images, const std::vector<
 }
 
 }  // namespace
+
+void writeColmapFiles(const char* function, const String& directory, const Mat& obs,
+                      const std::vector<std::string>& cameraLines,
+                      const std::vector<ColmapView>& views, const std::vector<String>& names,
+                      const std::vector<double>& ids, const std::vector<double>& xyz,
+                      double threshold, const ColmapProjector& project)
+{
+    checkColmapImages(views, names, Ctx{std::string(function) + ": argument"});
+    const double minId = ids.empty() ? 1.0 : *std::min_element(ids.begin(), ids.end());
+    const long long idOffset = minId >= 1.0 ? 0 : static_cast<long long>(1.0 - minId);
+    const ColmapTracks t = colmapTracks(obs, views, ids, xyz, threshold, idOffset, project);
+    std::error_code ec;
+    const std::filesystem::path dir(directory);
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir))
+        CV_Error(Error::StsError,
+                 format("%s: cannot create the directory '%s'%s%s", function, directory.c_str(),
+                        ec ? ": " : "", ec ? ec.message().c_str() : ""));
+    writeText(function, dir / "cameras.txt", colmapCameras(cameraLines));
+    writeText(function, dir / "images.txt", colmapImages(obs, views, names, t));
+    writeText(function, dir / "points3D.txt", colmapPoints(ids, xyz, t, idOffset));
+}
+
 }  // namespace blockio
 
 void writeColmapModel(const String& directory, InputArray observations,
@@ -282,26 +305,24 @@ void writeColmapModel(const String& directory, InputArray observations,
         c.fail("inlierThreshold", format("%g: NaN or Inf", inlierThreshold));
     const Mat obs = blockio::tableArgument(observations, c, "observations", false);
     blockio::checkObservations(obs, imageCount, c, "observations");
-    blockio::checkColmapImages(images, imageNames, c);
-    std::vector<double> ids, xyz, ray;
-    blockio::readPointOutputs(pointIds, points, noArray(), c, ids, xyz, ray);
-    const double minId = ids.empty() ? 1.0 : *std::min_element(ids.begin(), ids.end());
-    const long long idOffset = minId >= 1.0 ? 0 : static_cast<long long>(1.0 - minId);
     std::vector<BlockCamera> distinct;
     const std::vector<int> cameraOf = blockio::distinctCameras(cameras, imageCount, distinct);
-    const blockio::ColmapTracks t =
-        blockio::colmapTracks(obs, cameras, images, ids, xyz, inlierThreshold, idOffset);
-    std::error_code ec;
-    const std::filesystem::path dir(directory);
-    std::filesystem::create_directories(dir, ec);
-    if (!std::filesystem::is_directory(dir))
-        CV_Error(Error::StsError,
-                 format("writeColmapModel: cannot create the directory '%s'%s%s", directory.c_str(),
-                        ec ? ": " : "", ec ? ec.message().c_str() : ""));
-    blockio::writeText(dir / "cameras.txt", blockio::colmapCameras(distinct));
-    blockio::writeText(dir / "images.txt",
-                       blockio::colmapImages(obs, images, imageNames, cameraOf, t));
-    blockio::writeText(dir / "points3D.txt", blockio::colmapPoints(ids, xyz, t, idOffset));
+    std::vector<blockio::ColmapView> views(images.size());
+    for (size_t i = 0; i < images.size(); ++i)
+        views[i] = {images[i].oriented, images[i].R, images[i].centre, cameraOf[i]};
+    std::vector<double> ids, xyz, ray;
+    blockio::readPointOutputs(pointIds, points, noArray(), c, ids, xyz, ray);
+    std::vector<std::string> lines;
+    for (const BlockCamera& cam : distinct)
+        lines.push_back(blockio::pinholeLine(cam));
+    const auto project = [&](int i, const Vec3d& x) {
+        const BlockCamera& cam = distinct[cameraOf[i]];
+        const Vec2d f = blockio::focalPixels(cam);
+        const Point2d pp = blockio::principalPixels(cam);
+        return Point2d(f[0] * x[0] / x[2] + pp.x, f[1] * x[1] / x[2] + pp.y);
+    };
+    blockio::writeColmapFiles("writeColmapModel", directory, obs, lines, views, imageNames, ids,
+                              xyz, inlierThreshold, project);
 }
 
 }  // namespace resection

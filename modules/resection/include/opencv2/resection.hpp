@@ -46,5 +46,6 @@ Rules for every function (doc/robustness.md), stated once:
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
 #include "opencv2/resection/bundle.hpp"
+#include "opencv2/resection/bundle_io.hpp"
 
 #endif

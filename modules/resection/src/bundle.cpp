@@ -151,12 +151,14 @@ void interiorPrecision(const Network& net, int k, const double* cov, double scal
         }
 }
 
-//! Residual statistics: sigma0, RMS (outliers excluded), per photograph, outlier rows.
-void residualStatistics(const Network& net, const std::vector<Vec2d>& v, int redundancy,
-                        const BundleOptions& o, BundleReport& report,
+/** Residual statistics: sigma0 = sqrt(v^T P v / redundancy) in pixels (P in units of the image
+ *  weight; `controlTerm` the weighted control points' share, pixels^2), RMS (outliers excluded),
+ *  per photograph, outlier rows. */
+void residualStatistics(const Network& net, const std::vector<Vec2d>& v, double controlTerm,
+                        int redundancy, const BundleOptions& o, BundleReport& report,
                         std::vector<BundleImage>& images)
 {
-    double sum = 0;
+    double sum = controlTerm;
     for (const Vec2d& r : v)
         sum += r.dot(r);
     report.sigma0 = std::sqrt(sum / redundancy);
@@ -290,7 +292,12 @@ double adjustBundle(InputArray observations, const std::vector<InteriorOrientati
     if (free)
         alignToReference(net, reference);
     std::vector<BundleImage> imgs(approximations.size());
-    residualStatistics(net, imageResiduals(net), setup.redundancy, options, rep, imgs);
+    rep.controlRms = controlRms(net);
+    const double controlTerm =
+        net.controlSigma > 0 ? std::pow(rep.controlRms * options.imageSigma / net.controlSigma, 2) *
+                                   (double)net.controlPoint.size()
+                             : 0.0;
+    residualStatistics(net, imageResiduals(net), controlTerm, setup.redundancy, options, rep, imgs);
     Precisions pr;
     if (options.precisions)
         pr = networkPrecisions(net, free, options.threads);
@@ -312,7 +319,6 @@ double adjustBundle(InputArray observations, const std::vector<InteriorOrientati
     }
     writeImages(net, pr, scale, options.angleOrder, imgs);
     writePoints(net, pr, scale, adjustedPointIds, adjustedPoints, pointSigmas);
-    rep.controlRms = controlRms(net);
     rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     calibrated = cal;
     images = imgs;

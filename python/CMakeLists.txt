@@ -14,7 +14,9 @@ set(_py_headers
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/absolute.hpp"
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/angles.hpp"
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/block.hpp"
-    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/block_io.hpp")
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/block_io.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/bundle.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/bundle_io.hpp")
 
 # Docstrings, cv2-style signatures and the type stub, from the Doxygen comments of the headers.
 add_custom_command(
@@ -25,8 +27,8 @@ add_custom_command(
     VERBATIM)
 
 pybind11_add_module(resection_python MODULE NO_EXTRAS  # no LTO: it only slows the link
-                    src/module.cpp src/module_block.cpp src/call.hpp src/convert.cpp
-                    src/convert.hpp
+                    src/module.cpp src/module_block.cpp src/module_bundle.cpp src/call.hpp
+                    src/convert.cpp src/convert.hpp
                     "${_py_gen}/api_generated.inc"
                     $<TARGET_OBJECTS:opencv_resection_objects>)
 set_target_properties(resection_python PROPERTIES
@@ -41,6 +43,10 @@ target_include_directories(resection_python PRIVATE
                            "${CMAKE_CURRENT_SOURCE_DIR}/src" "${_py_gen}")
 target_compile_definitions(resection_python PRIVATE RESECTION_VERSION="${PROJECT_VERSION}")
 target_link_libraries(resection_python PRIVATE opencv_core opencv_calib3d Eigen3::Eigen)
+if(TARGET Ceres::ceres)
+    # the bundle adjustment's objects (RESECTION_HAVE_CERES) need Ceres at link time
+    target_link_libraries(resection_python PRIVATE Ceres::ceres)
+endif()
 resection_target_warnings(resection_python)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     # Export only the module's init function (the linked-in cv::resection symbols stay private, so

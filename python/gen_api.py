@@ -142,6 +142,24 @@ def comment_text(lines):
     return " ".join(out)
 
 
+def enum_expression(expr, enums, cur_enum):
+    """The value of an enumerator given as an expression of integers and earlier enumerators
+    (of this enum or of an earlier one): | & ^ ~ + - << >> and parentheses only."""
+    known = {name: value for e in enums + [cur_enum] for name, value, _ in e.values}
+    tokens = re.findall(r"[A-Za-z_][A-Za-z_0-9]*|0[xX][0-9a-fA-F]+|\d+|<<|>>|[|&^~+\-()]|\S", expr)
+    out = []
+    for t in tokens:
+        if re.fullmatch(r"[A-Za-z_][A-Za-z_0-9]*", t):
+            if t not in known:
+                sys.exit("gen_api.py: enumerator expression %r: unknown name %s" % (expr, t))
+            out.append(str(known[t]))
+        elif re.fullmatch(r"0[xX][0-9a-fA-F]+|\d+|<<|>>|[|&^~+\-()]", t):
+            out.append(str(int(t, 0)) if t[0].isdigit() else t)
+        else:
+            sys.exit("gen_api.py: enumerator expression %r: cannot evaluate %r" % (expr, t))
+    return int(eval(" ".join(out), {"__builtins__": {}}, {}))
+
+
 def parse_header(path, funcs, structs, enums):
     lines = open(path, encoding="utf-8").read().split("\n")
     i, n = 0, len(lines)
@@ -191,6 +209,21 @@ def parse_header(path, funcs, structs, enums):
                     text = comment_text(pending + ([m.group(3)] if m.group(3) else []))
                     cur_enum.values.append((m.group(1), int(m.group(2)), text))
                     pending = []
+                else:
+                    # a value given by an expression of earlier constants, possibly over several
+                    # lines (INTERIOR_PAPER = INTERIOR_C | INTERIOR_X0 | ...,)
+                    m = re.match(r"([A-Z_0-9]+)\s*=\s*(.*)$", s)
+                    if m:
+                        name, expr = m.group(1), m.group(2)
+                        while not expr.rstrip().endswith(",") and i + 1 < n and \
+                                not lines[i + 1].strip().startswith("};"):
+                            i += 1
+                            expr += " " + lines[i].strip()
+                        expr, _, comment = expr.partition("//!<")
+                        value = enum_expression(expr.strip().rstrip(","), enums, cur_enum)
+                        text = comment_text(pending + (["//!<" + comment] if comment else []))
+                        cur_enum.values.append((name, value, text))
+                        pending = []
             i += 1
             continue
         m = re.match(r"enum\s+([A-Za-z_0-9]+)\s*$", s)
@@ -304,6 +337,8 @@ IN_TYPES = {
     "bool": "bool",
     "int64": "int",
     "Point2d": "_Point2d",
+    "Size": "tuple[int, int]",
+    "Vec2d": "_Vec",
     "Vec3d": "_Vec",
     "Vec4d": "_Vec",
     "Matx33d": "numpy.ndarray",
@@ -319,12 +354,14 @@ FIELD_TYPES = {
     "Point2d": "tuple[float, float]",
     "Vec2d": "tuple[float, float]",
     "Vec2i": "tuple[int, int]",
+    "Vec3i": "tuple[int, int, int]",
     "Vec3d": "tuple[float, float, float]",
     "Vec4d": "tuple[float, float, float, float]",
     "Matx33d": "numpy.ndarray",
     "std::string": "str",
     "std::vector<double>": "numpy.ndarray | tuple[()]",
     "std::vector<int>": "numpy.ndarray | tuple[()]",
+    "std::vector<std::string>": "tuple[str, ...]",
 }
 RET_TYPES = {
     "int": "int",

@@ -276,6 +276,9 @@ using ImplMap = std::map<std::string, std::vector<Impl>>;
 //! The functions of absolute.hpp, angles.hpp, block.hpp and block_io.hpp (module_block.cpp).
 void addBlockStageImpls(ImplMap& f);
 
+//! The functions of bundle.hpp (module_bundle.cpp).
+void addBundleImpls(ImplMap& f);
+
 }  // namespace resection_py
 
 #endif

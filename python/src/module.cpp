@@ -287,6 +287,15 @@ struct Fields
             fieldDoc(api, n));
         return *this;
     }
+    Fields& strs(const char* n, std::vector<std::string> C::*p)
+    {
+        names.push_back(n);
+        cls.def_property(
+            n, [p](const C& c) { return stringsToTuple(c.*p); },
+            [p](C& c, py::handle v) { setField([&] { c.*p = toStrings(v, "value"); }); },
+            fieldDoc(api, n));
+        return *this;
+    }
     template <typename S>
     Fields& structs(const char* n, std::vector<S> C::*p)
     {
@@ -340,6 +349,7 @@ ImplMap functionImpls()
 {
     ImplMap f;
     addBlockStageImpls(f);  // absolute.hpp, angles.hpp, block.hpp, block_io.hpp
+    addBundleImpls(f);      // bundle.hpp
 
     // p3p.hpp
     f["spaceResection"] = {[](Call& c) {
@@ -786,7 +796,83 @@ PYBIND11_MODULE(_resection, m)
         .dbl("seconds", &rs::BlockReport::seconds)
         .finish("BlockReport");
 
-    if (std::size(kApiStructs) != 11)
+    // bundle.hpp
+    py::class_<rs::InteriorOrientation> io(m, "InteriorOrientation");
+    bindStruct(m, io, "InteriorOrientation")
+        .size("imageSize", &rs::InteriorOrientation::imageSize)
+        .vec("pixelSize", &rs::InteriorOrientation::pixelSize)
+        .dbl("c", &rs::InteriorOrientation::c)
+        .dbl("x0", &rs::InteriorOrientation::x0)
+        .dbl("y0", &rs::InteriorOrientation::y0)
+        .dbl("K1", &rs::InteriorOrientation::K1)
+        .dbl("K2", &rs::InteriorOrientation::K2)
+        .dbl("K3", &rs::InteriorOrientation::K3)
+        .dbl("P1", &rs::InteriorOrientation::P1)
+        .dbl("P2", &rs::InteriorOrientation::P2)
+        .dbl("B1", &rs::InteriorOrientation::B1)
+        .dbl("B2", &rs::InteriorOrientation::B2)
+        .finish("InteriorOrientation");
+
+    py::class_<rs::BundleOptions> bno(m, "BundleOptions");
+    bindStruct(m, bno, "BundleOptions")
+        .i32("calibrate", &rs::BundleOptions::calibrate)
+        .veci("imageCameras", &rs::BundleOptions::imageCameras)
+        .i32("datum", &rs::BundleOptions::datum)
+        .vec("minimalPoints", &rs::BundleOptions::minimalPoints)
+        .dbl("controlSigma", &rs::BundleOptions::controlSigma)
+        .dbl("imageSigma", &rs::BundleOptions::imageSigma)
+        .i32("loss", &rs::BundleOptions::loss)
+        .dbl("lossScale", &rs::BundleOptions::lossScale)
+        .dbl("outlierSigmas", &rs::BundleOptions::outlierSigmas)
+        .i32("minRays", &rs::BundleOptions::minRays)
+        .i32("maxIterations", &rs::BundleOptions::maxIterations)
+        .dbl("functionTolerance", &rs::BundleOptions::functionTolerance)
+        .i32("linearSolver", &rs::BundleOptions::linearSolver)
+        .i32("threads", &rs::BundleOptions::threads)
+        .boolean("precisions", &rs::BundleOptions::precisions)
+        .dbl("correlationLimit", &rs::BundleOptions::correlationLimit)
+        .i32("angleOrder", &rs::BundleOptions::angleOrder)
+        .boolean("verbose", &rs::BundleOptions::verbose)
+        .finish("BundleOptions");
+
+    py::class_<rs::BundleImage> bni(m, "BundleImage");
+    bindStruct(m, bni, "BundleImage")
+        .boolean("adjusted", &rs::BundleImage::adjusted)
+        .i32("camera", &rs::BundleImage::camera)
+        .matx("R", &rs::BundleImage::R)
+        .vec("centre", &rs::BundleImage::centre)
+        .vec("angles", &rs::BundleImage::angles)
+        .i32("angleOrder", &rs::BundleImage::angleOrder)
+        .vec("anglesSigma", &rs::BundleImage::anglesSigma)
+        .vec("centreSigma", &rs::BundleImage::centreSigma)
+        .dbl("rmsError", &rs::BundleImage::rmsError)
+        .i32("observations", &rs::BundleImage::observations)
+        .i32("outliers", &rs::BundleImage::outliers)
+        .finish("BundleImage");
+
+    py::class_<rs::BundleReport> bnr(m, "BundleReport");
+    bindStruct(m, bnr, "BundleReport")
+        .boolean("converged", &rs::BundleReport::converged)
+        .str("message", &rs::BundleReport::message)
+        .i32("iterations", &rs::BundleReport::iterations)
+        .i32("datum", &rs::BundleReport::datum)
+        .str("linearSolver", &rs::BundleReport::linearSolver)
+        .dbl("sigma0", &rs::BundleReport::sigma0)
+        .dbl("rmsError", &rs::BundleReport::rmsError)
+        .dbl("initialRmsError", &rs::BundleReport::initialRmsError)
+        .i32("observations", &rs::BundleReport::observations)
+        .i32("unknowns", &rs::BundleReport::unknowns)
+        .i32("redundancy", &rs::BundleReport::redundancy)
+        .structs("cameraSigmas", &rs::BundleReport::cameraSigmas)
+        .strs("correlations", &rs::BundleReport::correlations)
+        .veci("outliers", &rs::BundleReport::outliers)
+        .veci("weakPoints", &rs::BundleReport::weakPoints)
+        .dbl("controlRms", &rs::BundleReport::controlRms)
+        .boolean("precisionsComputed", &rs::BundleReport::precisionsComputed)
+        .dbl("seconds", &rs::BundleReport::seconds)
+        .finish("BundleReport");
+
+    if (std::size(kApiStructs) != 15)
         throw std::logic_error("resection: the headers declare structs the bindings do not wrap");
 
     // functions: every one of the headers must have an implementation per overload

@@ -43,7 +43,44 @@ INT_MAX, INT_MIN = 2**31 - 1, -2**31
 HUGE = 2**31  # one more row than a cv::Mat (int sizes) can have
 
 # Struct fields that two identical calls fill differently: not compared by "same-as-valid".
-UNCOMPARED = {("BlockReport", "seconds")}
+UNCOMPARED = {("BlockReport", "seconds"), ("BundleReport", "seconds")}
+
+# adjustBundle's standard deviations (Ceres' covariance: sparse QR, or dense SVD for a free network)
+# differ between two identical calls in one process in the last bits (~1e-12 relative; the
+# factorisation's rounding is not reproducible from call to call): these struct fields and outputs
+# (by index) are compared to a relative 1e-9, everything else bit for bit.
+ROUNDED_FIELDS = {"anglesSigma", "centreSigma", "cameraSigmas"}
+ROUNDED_OUTPUTS = {"adjustBundle": (5,)}  # pointSigmas
+ROUNDING_RTOL = 1e-9
+
+
+def _close(a, b):
+    """True when two canonical values agree to ROUNDING_RTOL (same structure)."""
+    if isinstance(a, np.ndarray) and isinstance(b, np.ndarray):
+        return a.shape == b.shape and np.allclose(a, b, rtol=ROUNDING_RTOL, atol=0, equal_nan=True)
+    if isinstance(a, dict) and isinstance(b, dict):
+        return set(a) == set(b) and all(_close(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_close(u, v) for u, v in zip(a, b))
+    return a == b
+
+
+def absorb_rounding(out, valid, function):
+    """`out` with the rounded fields and outputs that agree with `valid` to ROUNDING_RTOL replaced
+    by valid's (so that the exact comparison then ignores only their last bits)."""
+    def walk(a, b):
+        if isinstance(a, dict) and isinstance(b, dict):
+            return {k: (b[k] if k in ROUNDED_FIELDS and k in b and _close(v, b[k])
+                        else walk(v, b.get(k))) for k, v in a.items()}
+        if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+            return [walk(u, v) for u, v in zip(a, b)]
+        return a
+    out = walk(out, valid)
+    if isinstance(out, list) and isinstance(valid, list) and len(out) == len(valid):
+        for k in ROUNDED_OUTPUTS.get(function, ()):
+            if k < len(out) and _close(out[k], valid[k]):
+                out[k] = valid[k]
+    return out
 
 # Functions of the module that are not in the headers (no C++ counterpart to spoil).
 EXTRA_FUNCTIONS = ("cpp_build_info",)
@@ -144,6 +181,16 @@ class Context:
         rs.writeBlock(self.block_file, bk.observations, [self.cam], self.control, self.names)
         rs.writeBlockResult(self.result_file, self.names, self.images, self.ids, self.X, self.rays,
                             self.report)
+        # the bundle adjustment: the block's camera as an interior orientation (pixels), and a
+        # consumer camera with distortion (mm) for the conversions to and from OpenCV's model
+        self.interior = rs.interiorFromBlockCamera(self.cam)
+        self.consumer = rs.make("InteriorOrientation", imageSize=(2272, 1704),
+                                pixelSize=(0.0031925, 0.0031925), c=7.3, x0=0.04, y0=-0.03,
+                                K1=3e-3, K2=-1e-4, P1=1e-5, P2=-1e-5)
+        _, self.consumer_K, self.consumer_d = rs.interiorToOpenCV(self.consumer)
+        opts = rs.make("BundleOptions", calibrate=rs.INTERIOR_C)
+        self.bundle = rs.adjustBundle(bk.observations, [self.interior], self.control, self.images,
+                                      self.ids, self.X, options=opts)
 
     def path(self, name):
         return os.path.join(self.tmp, name)
@@ -249,6 +296,23 @@ def _valid_calls():
             directory=c.path("colmap"), observations=c.bk.observations, cameras=[c.cam],
             imageNames=c.names, images=c.images, pointIds=c.ids, points=c.X,
             inlierThreshold=2.0),
+        "interiorFromBlockCamera": lambda c: dict(camera=c.cam),
+        "interiorToOpenCV": lambda c: dict(io=c.consumer),
+        "interiorFromOpenCV": lambda c: dict(
+            cameraMatrix=c.consumer_K, distCoeffs=c.consumer_d, imageSize=(2272, 1704),
+            pixelSize=(0.0031925, 0.0031925)),
+        "adjustBundle": lambda c: dict(
+            observations=c.bk.observations, cameras=[c.interior], controlPoints=c.control,
+            approximations=c.images, pointIds=c.ids, points=c.X,
+            options=c.struct("BundleOptions", calibrate=c.rs.INTERIOR_C)),
+        "writeBundleResult": lambda c: dict(
+            filename=c.path("bundle.yml"), imageNames=c.names, calibrated=c.bundle[1],
+            images=c.bundle[2], pointIds=c.bundle[3], points=c.bundle[4], pointSigmas=c.bundle[5],
+            report=c.bundle[6]),
+        "writeBundleColmap": lambda c: dict(
+            directory=c.path("colmap_bundle"), observations=c.bk.observations,
+            calibrated=c.bundle[1], imageNames=c.names, images=c.bundle[2], pointIds=c.bundle[3],
+            points=c.bundle[4], inlierThreshold=2.0),
         "cpp_build_info": lambda c: dict(),
     }
 
@@ -788,6 +852,45 @@ def point_values():
     ]
 
 
+def size_values():
+    """cv::Size arguments (cv2: a sequence of exactly two integers)."""
+    return [
+        ("zero", lambda v, c: (0, 0), ()),
+        ("negative", lambda v, c: (-1, 5), ()),
+        ("one", lambda v, c: (1, 1), ()),
+        ("int-max", lambda v, c: (INT_MAX, INT_MAX), ()),
+        ("int-min", lambda v, c: (INT_MIN, 3), ()),
+        ("beyond-int", lambda v, c: (2**31, 1), ()),
+        ("int-2**70", lambda v, c: (2**70, 1), ()),
+        ("floats", lambda v, c: (2272.0, 1704.0), ()),
+        ("float-fraction", lambda v, c: (2272.5, 1704.0), ()),
+        ("nan", lambda v, c: (NAN, NAN), ()),
+        ("bools", lambda v, c: (True, True), ()),
+        ("np-ints", lambda v, c: (np.int64(2272), np.int32(1704)), ()),
+        ("len-0", lambda v, c: (), ()),
+        ("len-1", lambda v, c: (2272,), ()),
+        ("len-3", lambda v, c: (2272, 1704, 1), ()),
+        ("list", lambda v, c: [2272, 1704], ()),
+        ("list-wrong", lambda v, c: [2272, "a"], ()),
+        ("array", lambda v, c: np.array([2272, 1704]), ()),
+        ("array-float", lambda v, c: np.array([2272.0, 1704.0]), ()),
+        ("array-2x1", lambda v, c: np.array([[2272], [1704]]), ()),
+        ("array-0d", lambda v, c: np.array(5), ()),
+        ("array-huge", lambda v, c: np.broadcast_to(np.int32(1), (HUGE,)), ()),
+        ("str-2", lambda v, c: "xy", ()),
+        ("bytes-2", lambda v, c: b"xy", ()),
+        ("range", lambda v, c: range(2), ()),
+        ("dict", lambda v, c: {0: 1, 1: 2}, ()),
+        ("int", lambda v, c: 1, ()),
+        ("float", lambda v, c: 1.5, ()),
+        ("None", lambda v, c: None, ()),
+        ("object", lambda v, c: object(), ()),
+        ("bad-len-sequence", lambda v, c: _BadLen(), ("own-exception",)),
+        ("bad-item-sequence", lambda v, c: _BadItems(), ("own-exception",)),
+        ("struct", lambda v, c: c.struct("RansacParams"), ()),
+    ]
+
+
 def string_values(reader):
     """File and directory names. Every name a writer may create lies in the child's private
     directory; readers also get files of hostile content (written anew for each case)."""
@@ -955,6 +1058,10 @@ def field_values(ctype):
         return [(n, (lambda x: lambda: x)(x), ()) for n, x in [
             ("zeros", (0, 0)), ("negative", (-1, -5)), ("same", (1, 1)),
             ("int-max", (INT_MAX, INT_MIN)), ("99", (99, 0))]]
+    if t == "Vec3i":
+        return [(n, (lambda x: lambda: x)(x), ()) for n, x in [
+            ("zeros", (0, 0, 0)), ("negative", (-1, -5, -7)), ("same", (1, 1, 1)),
+            ("int-max", (INT_MAX, INT_MIN, INT_MAX)), ("99", (99, 0, 1))]]
     if t == "Point2d":
         return [(n, (lambda x: lambda: x)(x), ()) for n, x in [
             ("nan", (NAN, NAN)), ("inf", (INF, -INF)), ("huge", (1.7e308, 0.0)),
@@ -970,6 +1077,11 @@ def field_values(ctype):
     if t == "std::vector<int>":
         return [("empty", lambda: [], ()), ("negative", lambda: [-1, -5], ()),
                 ("int-max", lambda: [INT_MAX], ())]
+    if t == "std::vector<std::string>":
+        return [("empty", lambda: (), ()), ("one", lambda: ("camera 0: K1 K3 -0.973",), ()),
+                ("unicode", lambda: ("\u00e4\u6f22", ""), ()),
+                ("embedded-nul", lambda: ("a\0b",), ()),
+                ("long", lambda: ("x" * 10**5,) * 3, ())]
     m = re.fullmatch(r"std::vector<(\w+)>", t)
     if m:
         return [("empty", lambda: (), ()), ("three", lambda n=m.group(1): "STRUCTS:" + n, ())]
@@ -1089,6 +1201,8 @@ def kind_of(ctype, struct_names):
         return t
     if t == "Point2d":
         return "point"
+    if t == "Size":
+        return "size"
     if t in struct_names:
         return "struct:" + t
     return None
@@ -1243,6 +1357,8 @@ def build_cases(mod, header_api=None):
                     values = bool_values()
                 elif kind == "point":
                     values = point_values()
+                elif kind == "size":
+                    values = size_values()
                 elif kind == "string":
                     values = string_values(fname.startswith("read"))
                 elif kind == "strings":
@@ -1323,9 +1439,22 @@ def finite(x, mod, depth=0):
     return True
 
 
+_PROTOCOL = None  # the child's JSON lines: the original stdout (main() moves fd 1 to stderr)
+
+
 def _emit(obj):
-    sys.stdout.write(json.dumps(obj) + "\n")
+    out = _PROTOCOL or sys.stdout
+    out.write(json.dumps(obj) + "\n")
+    out.flush()
+
+
+def _protect_protocol():
+    """Keeps the JSON protocol on the original stdout and sends everything else written to fd 1
+    (a C++ library printing progress, e.g. Ceres with BundleOptions::verbose) to stderr."""
+    global _PROTOCOL
     sys.stdout.flush()
+    _PROTOCOL = os.fdopen(os.dup(1), "w")
+    os.dup2(2, 1)
 
 
 def parse_indices(text):
@@ -1351,6 +1480,7 @@ def limit_memory():
 
 def main(argv):
     warnings.simplefilter("ignore")  # numpy's casting warnings are not findings
+    _protect_protocol()
     faulthandler.enable()  # a crash prints the Python stack of its case to stderr
     limit_memory()
     name, indices = argv[1], parse_indices(argv[2])
@@ -1383,7 +1513,9 @@ def main(argv):
         vid = cid.split("/")[0] + "/valid"
         if vid not in valid_results:
             valid_results[vid] = support.canon(by_id[vid].run(rs, ctx), compared)
-        return support.exact_diff(support.canon(plain(out), compared), valid_results[vid])
+        mine = absorb_rounding(support.canon(plain(out), compared), valid_results[vid],
+                               cid.split("/")[0])
+        return support.exact_diff(mine, valid_results[vid])
 
     for i in indices:
         case = cases[i]

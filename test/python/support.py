@@ -148,7 +148,7 @@ def parse_headers(header_dir=HEADER_DIR):
                     continue
                 if "=" in item:
                     nm, v = [s.strip() for s in item.split("=")]
-                    value = int(v, 0)
+                    value = _enum_value(v, enums)
                 else:
                     nm, value = item, value + 1
                 enums[nm] = value
@@ -161,6 +161,25 @@ def parse_headers(header_dir=HEADER_DIR):
         if not f.brief:
             f.brief = briefs.get(f.name, "")
     return functions, structs, enums
+
+
+def _enum_value(text, enums):
+    """An enumerator's value: an integer, or an expression of earlier enumerators and integers
+    with | & ^ ~ + - << >> and parentheses (INTERIOR_PAPER = INTERIOR_C | INTERIOR_X0 | ...)."""
+    tokens = re.findall(r"\w+|<<|>>|\S", text)
+    out = []
+    for t in tokens:
+        if re.fullmatch(r"[A-Za-z_]\w*", t):
+            if t not in enums:
+                raise ValueError(f"enumerator expression {text!r}: unknown name {t}")
+            out.append(str(enums[t]))
+        elif re.fullmatch(r"\d\w*", t):
+            out.append(str(int(t, 0)))
+        elif t in ("|", "&", "^", "~", "+", "-", "<<", ">>", "(", ")"):
+            out.append(t)
+        else:
+            raise ValueError(f"enumerator expression {text!r}: cannot evaluate {t!r}")
+    return int(eval(" ".join(out), {"__builtins__": {}}, {}))
 
 
 def _split_args(args):

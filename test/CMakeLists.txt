@@ -13,6 +13,11 @@ if(RESECTION_TEST_SOURCES)
     target_compile_definitions(resection_test PRIVATE
                                RESECTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     resection_target_warnings(resection_test)
+    # test_bundle_chessboard.cpp reads opencv-doc's chessboard images (imread, cornerSubPix)
+    if(TARGET opencv_imgcodecs AND TARGET opencv_imgproc)
+        target_link_libraries(resection_test PRIVATE opencv_imgcodecs opencv_imgproc)
+        target_compile_definitions(resection_test PRIVATE RESECTION_TEST_HAVE_IMGCODECS)
+    endif()
     # Listed when ctest runs (not at build time), so a crash at start-up fails a test, not the build.
     gtest_discover_tests(resection_test
                          DISCOVERY_MODE PRE_TEST

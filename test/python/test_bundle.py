@@ -399,3 +399,21 @@ def test_bundle_files(rs, small_block, tmp_path):
     assert len(lines) == 1 and fields[1] in ("OPENCV", "FULL_OPENCV")
     assert float(fields[4]) == pytest.approx(K[0, 0], rel=1e-15)
     assert float(fields[8]) == pytest.approx(d[0, 0], rel=1e-15, abs=1e-300)
+
+
+def test_large_free_network_reports_why_no_precisions(rs):
+    """A free network above 1500 unknowns: adjusted, but no standard deviations (its dense
+    pseudo-inverse grows as the cube of the unknowns), and the report says what to do instead."""
+    rng = np.random.default_rng(5)
+    b = support.block_scene(rng, cameras=10, points=520)
+    cameras, images, ids, X = _block_inputs(rs, b)
+    opts = rs.make("BundleOptions", calibrate=rs.INTERIOR_C)
+    out = rs.adjustBundle(b.observations, cameras, None, images, ids, X, options=opts)
+    report = out[6]
+    assert report.datum == rs.BUNDLE_DATUM_FREE and report.unknowns > 1500
+    assert report.converged and not report.precisionsComputed
+    assert "BUNDLE_DATUM_MINIMAL" in report.message and "1500" in report.message
+    assert not np.asarray(out[5]).any()  # point sigmas zero, as documented
+    opts.datum = rs.BUNDLE_DATUM_MINIMAL
+    assert rs.adjustBundle(b.observations, cameras, None, images, ids, X,
+                           options=opts)[6].precisionsComputed

@@ -75,6 +75,10 @@ BundleReport::BundleReport()
 namespace bundle {
 namespace {
 
+//! Unknowns up to which a free network's covariance (Ceres' DENSE_SVD) is computed: measured
+//! 1.5 s at 654 unknowns, 10.7 s at 1254, 55 s at 2154 (this machine, 2 cores).
+constexpr int kFreeNetworkCovarianceLimit = 1500;
+
 //! R (world -> camera) of a Rodrigues vector, by the same formula as the solver's rotation (Ceres'
 //! angle-axis; cv::Rodrigues differs from it, and between calls, in the last bits).
 Matx33d rotationOf(const Vec3d& rvec)
@@ -299,7 +303,12 @@ double adjustBundle(InputArray observations, const std::vector<InteriorOrientati
                              : 0.0;
     residualStatistics(net, imageResiduals(net), controlTerm, setup.redundancy, options, rep, imgs);
     Precisions pr;
-    if (options.precisions)
+    if (options.precisions && free && setup.unknowns > kFreeNetworkCovarianceLimit)
+        pr.message = format("no standard deviations: the free network's covariance is a dense "
+                            "pseudo-inverse of %d unknowns (at most %d: it grows as their cube, "
+                            "55 s for 2154); give control points or BUNDLE_DATUM_MINIMAL",
+                            setup.unknowns, kFreeNetworkCovarianceLimit);
+    else if (options.precisions)
         pr = networkPrecisions(net, free, options.threads);
     rep.precisionsComputed = pr.computed;
     if (options.precisions && !pr.computed)

@@ -12,12 +12,14 @@ foreach(source IN LISTS RESECTION_SAMPLE_SOURCES)
     target_link_libraries(${name} PRIVATE opencv_resection::opencv_resection ${OpenCV_LIBS})
     resection_target_warnings(${name})
 endforeach()
-# The synthetic calibration block of Hattori & Seki 5.(2) is the sample's embedded data.
-if(TARGET block_orientation)
-    # (its portable noise comes from the module's header-only generator, src/random.hpp)
-    target_include_directories(block_orientation PRIVATE "${PROJECT_SOURCE_DIR}/test/common"
-                               "${PROJECT_SOURCE_DIR}/modules/resection/src")
-endif()
+# The synthetic calibration block of Hattori & Seki 5.(2) is the samples' embedded data.
+foreach(name IN ITEMS block_orientation bundle_calibration)
+    if(TARGET ${name})
+        # (its portable noise comes from the module's header-only generator, src/random.hpp)
+        target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/test/common"
+                                   "${PROJECT_SOURCE_DIR}/modules/resection/src")
+    endif()
+endforeach()
 
 # The demo of ./scripts/demo.sh, also run by ctest: the paper's embedded data.
 if(RESECTION_BUILD_TESTS AND TARGET aachen_resection)
@@ -28,4 +30,9 @@ endif()
 if(RESECTION_BUILD_TESTS AND TARGET block_orientation)
     add_test(NAME sample.block_orientation COMMAND block_orientation 0.5 1)
     set_tests_properties(sample.block_orientation PROPERTIES TIMEOUT 120 LABELS sample)
+endif()
+# The self-calibration of the same block (Table 2); without Ceres adjustBundle only throws.
+if(RESECTION_BUILD_TESTS AND RESECTION_WITH_CERES AND TARGET bundle_calibration)
+    add_test(NAME sample.bundle_calibration COMMAND bundle_calibration 0.1 1)
+    set_tests_properties(sample.bundle_calibration PROPERTIES TIMEOUT 120 LABELS sample)
 endif()

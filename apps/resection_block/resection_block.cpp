@@ -268,10 +268,11 @@ void printBundleSummary(const std::vector<rs::InteriorOrientation>& calibrated,
         const rs::InteriorOrientation& io = calibrated[k];
         const rs::InteriorOrientation sd =
             k < r.cameraSigmas.size() ? r.cameraSigmas[k] : rs::InteriorOrientation();
+        const char* unit = io.pixelSize == cv::Vec2d(0, 0) ? "px" : "mm";
         std::fprintf(stderr,
                      "resection_block: camera %d: c %.5f +- %.5f, x0 %.5f +- %.5f, y0 %.5f +- "
-                     "%.5f (image units)\n",
-                     static_cast<int>(k), io.c, sd.c, io.x0, sd.x0, io.y0, sd.y0);
+                     "%.5f %s\n",
+                     static_cast<int>(k), io.c, sd.c, io.x0, sd.x0, io.y0, sd.y0, unit);
     }
     for (const std::string& line : r.correlations)
         std::fprintf(stderr, "resection_block: correlation above the limit: %s\n", line.c_str());

@@ -67,7 +67,8 @@ enum BundleDatum
     BUNDLE_DATUM_MINIMAL = 1,
     /** Free network: inner constraints over the object points. The solution is the least-squares
     one whose points keep the centroid, orientation and scale of the approximations; standard
-    deviations are those of the pseudo-inverse (the minimum-trace datum over the points). */
+    deviations are those of the pseudo-inverse of the normal matrix over all unknowns (inner
+    constraints; computed up to 1500 unknowns, above that BundleReport::message says so). */
     BUNDLE_DATUM_FREE = 2
 };
 
@@ -183,7 +184,7 @@ struct CV_EXPORTS_W_SIMPLE BundleReport
     CV_PROP_RW std::vector<std::string> correlations;
     //! Observation rows (input order) flagged as outliers.
     CV_PROP_RW std::vector<int> outliers;
-    //! Ids of the points not adjusted: fewer than minRays rays.
+    //! Ids of the points not adjusted: fewer than minRays rays, or no approximation.
     CV_PROP_RW std::vector<int> weakPoints;
     CV_PROP_RW double controlRms;        //!< RMS of the control residuals, object units (0: fixed)
     CV_PROP_RW bool precisionsComputed;  //!< false: message says why (e.g. rank deficiency)
@@ -211,11 +212,12 @@ CV_EXPORTS_W double interiorToOpenCV(const InteriorOrientation& io, OutputArray 
                                      OutputArray distCoeffs);
 
 /** @brief The inverse of interiorToOpenCV(): eq. 36 fitted to OpenCV's model.
-@param cameraMatrix 3x3 (fx, fy, cx, cy; skew 0).
-@param distCoeffs empty or 4, 5 coefficients (k1, k2, p1, p2[, k3]).
+@param cameraMatrix 3x3 (fx, fy, cx, cy, skew).
+@param distCoeffs empty or 4, 5, 8, 12 or 14 coefficients (k1, k2, p1, p2[, k3[, ...]]): OpenCV's
+model as cv::undistortPoints applies it; eq. 36's radial and decentering terms are fitted to it.
 @param imageSize pixels.
 @param pixelSize mm per pixel, or (0, 0): image units pixels.
-@param io the interior orientation (B2 = 0; B1 from fy / fx).
+@param io the interior orientation (B1 from fy / fx, B2 = skew / fx).
 @return RMS of the fit over the grid, pixels.
 */
 CV_EXPORTS_W double interiorFromOpenCV(InputArray cameraMatrix, InputArray distCoeffs,
@@ -228,7 +230,8 @@ approximations of orientBlock(), on Ceres (Levenberg-Marquardt, Schur complement
 @param observations N x 4 rows (image index, point id, x, y), pixels, CV_32F/CV_64F (as orientBlock).
 @param cameras the interior orientations to start from: one for all photographs, or one per camera
 of BundleOptions::imageCameras (e.g. interiorFromBlockCamera() of the block's camera).
-@param controlPoints M x 4 rows (id, X, Y, Z) in the datum frame of the approximations, or empty.
+@param controlPoints M x 4 rows (id, X, Y, Z) in any frame (the approximations are first brought
+onto them by a similarity), or empty.
 @param approximations orientBlock()'s images (index = image index); unoriented ones stay out.
 @param pointIds, points orientBlock()'s placed points (ids, N x 3): the approximations.
 @param calibrated the adjusted interior orientations (layout of cameras).

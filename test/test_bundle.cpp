@@ -286,6 +286,14 @@ TEST(BundleBadInput, ClearErrorsAndInputsUntouched)
     badSigma.imageSigma = 0;
     resection_test::expectThrows([&] { run(observations, {io}, noArray(), badSigma); },
                                  Error::StsBadArg, "options.imageSigma = 0", "zero sigma");
+    // Control points are checked whatever the datum (a fuzzer finding: the minimal datum did not
+    // read them, so NaN coordinates passed).
+    Mat control = syntheticControl(b);
+    control.at<double>(2, 3) = std::numeric_limits<double>::quiet_NaN();
+    BundleOptions minimal;
+    minimal.datum = BUNDLE_DATUM_MINIMAL;
+    resection_test::expectThrows([&] { run(observations, {io}, control, minimal); },
+                                 Error::StsBadArg, "controlPoints row 2", "NaN control, minimal");
     // Too few rays: only photographs 1 and 2 oriented, 3 points.
     std::vector<BlockImage> two(a.approx.size());
     two[0] = a.approx[0];

@@ -12,7 +12,7 @@ find_package(Threads REQUIRED)
 set(_fuzz_core_sources
     fuzz_oracle.cpp fuzz_args.cpp fuzz_outputs.cpp fuzz_scene.cpp fuzz_entries.cpp
     fuzz_p3p.cpp fuzz_critical.cpp fuzz_robust.cpp fuzz_relative.cpp fuzz_relative_rt.cpp
-    fuzz_intersection.cpp fuzz_absolute.cpp fuzz_block.cpp)
+    fuzz_intersection.cpp fuzz_absolute.cpp fuzz_block.cpp fuzz_bundle.cpp)
 set(_fuzz_core_headers
     fuzz_tape.hpp fuzz_oracle.hpp fuzz_args.hpp fuzz_scene.hpp fuzz_entries.hpp fuzz_relative.hpp
     fuzz_block.hpp)
@@ -45,6 +45,9 @@ if(RESECTION_FUZZ_LIBFUZZER)
     target_compile_definitions(resection_fuzz_library PRIVATE
                                $<TARGET_PROPERTY:opencv_resection_objects,COMPILE_DEFINITIONS>)
     target_link_libraries(resection_fuzz_library PUBLIC opencv_core opencv_calib3d Eigen3::Eigen)
+    if(TARGET Ceres::ceres)  # the bundle adjustment's sources (RESECTION_HAVE_CERES)
+        target_link_libraries(resection_fuzz_library PUBLIC Ceres::ceres)
+    endif()
     target_compile_options(resection_fuzz_library PRIVATE -fsanitize=fuzzer-no-link)
 
     add_executable(resection_fuzz fuzz_libfuzzer.cpp fuzz_sanitizer_options.cpp)

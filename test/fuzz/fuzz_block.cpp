@@ -55,18 +55,6 @@ struct BlockCase
     bool clean = true;  // noise-free, no edits, valid options, CV_64F: the truth is checked
 };
 
-//! Camera at C looking at the origin, rolled (OpenCV frame).
-cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll)
-{
-    const cv::Vec3d z = cv::normalize(-C);
-    cv::Vec3d up(0, 0, 1);
-    if (std::abs(z.dot(up)) > 0.95)
-        up = cv::Vec3d(0, 1, 0);
-    const cv::Vec3d x0 = cv::normalize(z.cross(up)), y0 = z.cross(x0);
-    const cv::Vec3d x = std::cos(roll) * x0 + std::sin(roll) * y0, y = z.cross(x);
-    return cv::Matx33d(x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]);
-}
-
 //! The scene: points, ring of cameras, projected rows; notes the choices.
 void buildScene(Tape& t, Call& c, BlockCase& b, Rng& rng, cv::Matx33d& K, cv::Size& size)
 {
@@ -572,6 +560,17 @@ void checkPoints(Call& c, const BlockCase& b, const std::vector<cv::Mat>& ids,
 }
 
 }  // namespace
+
+cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll)
+{
+    const cv::Vec3d z = cv::normalize(-C);
+    cv::Vec3d up(0, 0, 1);
+    if (std::abs(z.dot(up)) > 0.95)
+        up = cv::Vec3d(0, 1, 0);
+    const cv::Vec3d x0 = cv::normalize(z.cross(up)), y0 = z.cross(x0);
+    const cv::Vec3d x = std::cos(roll) * x0 + std::sin(roll) * y0, y = z.cross(x);
+    return cv::Matx33d(x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]);
+}
 
 void fuzzOrientBlock(Tape& t, Call& c)
 {

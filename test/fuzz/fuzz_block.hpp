@@ -1,6 +1,6 @@
 // This file is part of the resection module (OpenCV-contrib style).
 // Generators of the block stage: absolute.hpp, angles.hpp (fuzz_absolute.cpp), block.hpp
-// (fuzz_block.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
+// (fuzz_block.cpp), bundle.hpp (fuzz_bundle.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
 #ifndef RESECTION_FUZZ_BLOCK_HPP
 #define RESECTION_FUZZ_BLOCK_HPP
 
@@ -20,6 +20,12 @@ void fuzzRotationToAnglesCv(Tape& t, Call& c);
 void fuzzAnglesToRotationCv(Tape& t, Call& c);
 // ---- block.hpp (fuzz_block.cpp) -----------------------------------------------------------------
 void fuzzOrientBlock(Tape& t, Call& c);
+//! Camera at C looking at the origin, rolled (OpenCV frame, world -> camera).
+cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll);
+// ---- bundle.hpp (fuzz_bundle.cpp) ---------------------------------------------------------------
+void fuzzInteriorToOpenCV(Tape& t, Call& c);
+void fuzzInteriorFromOpenCV(Tape& t, Call& c);
+void fuzzAdjustBundle(Tape& t, Call& c);
 
 /** Independent reference of angles.hpp: M of (Omega, Phi, Kappa) in a fixed order from the
 elementary passive matrices [w] = Rx(-w), [p] = Ry(-p), [k] = Rz(-k) (Hattori & Seki eq. 13). */

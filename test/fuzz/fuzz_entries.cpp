@@ -53,6 +53,10 @@ const std::vector<Entry>& entries()
         {"rotationToAnglesCv", fuzzRotationToAnglesCv},
         {"anglesToRotationCv", fuzzAnglesToRotationCv},
         {"orientBlock", fuzzOrientBlock},
+        // the bundle adjustment (fuzz_block.hpp)
+        {"interiorToOpenCV", fuzzInteriorToOpenCV},
+        {"interiorFromOpenCV", fuzzInteriorFromOpenCV},
+        {"adjustBundle", fuzzAdjustBundle},
     };
     return table;
 }

@@ -351,8 +351,7 @@ Setup buildNetwork(const block::Tracks& t, const std::vector<InteriorOrientation
     net.imageSigma = o.imageSigma;
     net.loss = o.loss;
     net.lossScale = o.lossScale > 0 ? o.lossScale : 3 * o.imageSigma;
-    if (o.datum != BUNDLE_DATUM_FREE && o.datum != BUNDLE_DATUM_MINIMAL)
-        readControl(controlPoints, net);
+    readControl(controlPoints, net);  // checked whatever the datum (left out below if not used)
     s.datum = o.datum == BUNDLE_DATUM_AUTO
                   ? (controlDatum(net, o) ? BUNDLE_DATUM_CONTROL : BUNDLE_DATUM_FREE)
                   : o.datum;

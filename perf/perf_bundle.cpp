@@ -524,12 +524,8 @@ void printGrowth(const resection_perf::RatioReporter& r, const std::vector<Block
     }
     if (lx.size() < 2)
         return;
-    double mx = 0, my = 0, sxy = 0, sxx = 0;
-    for (size_t i = 0; i < lx.size(); ++i)
-        mx += lx[i] / lx.size(), my += ly[i] / lx.size();
-    for (size_t i = 0; i < lx.size(); ++i)
-        sxy += (lx[i] - mx) * (ly[i] - my), sxx += (lx[i] - mx) * (lx[i] - mx);
-    std::printf("least-squares exponent over the sweep: time ~ observations^%.2f\n", sxy / sxx);
+    std::printf("least-squares exponent over the sweep: time ~ observations^%.2f\n",
+                resection_perf::logLogSlope(lx, ly));
 }
 
 void printAccuracy(const std::vector<BlockSize>& sizes)

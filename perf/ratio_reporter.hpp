@@ -134,6 +134,20 @@ private:
 };
 
 /** A time in ns as text with a readable unit. */
+//! Least-squares slope of ly over lx (the exponent a of y ~ x^a from their logarithms); 0 if fewer
+//! than two points.
+inline double logLogSlope(const std::vector<double>& lx, const std::vector<double>& ly)
+{
+    if (lx.size() < 2)
+        return 0;
+    double mx = 0, my = 0, sxy = 0, sxx = 0;
+    for (size_t i = 0; i < lx.size(); ++i)
+        mx += lx[i] / lx.size(), my += ly[i] / lx.size();
+    for (size_t i = 0; i < lx.size(); ++i)
+        sxy += (lx[i] - mx) * (ly[i] - my), sxx += (lx[i] - mx) * (lx[i] - mx);
+    return sxy / sxx;
+}
+
 inline std::string formatTime(double ns)
 {
     char buf[32];

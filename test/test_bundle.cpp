@@ -251,6 +251,18 @@ TEST(BundleSynthetic, CauchyLossFlagsBlunders)
     EXPECT_LE(a.report.outliers.size(), blunders.size() + 3);
     EXPECT_LT(a.report.rmsError, 0.3);
     EXPECT_LT(std::abs(a.cal[0].c - b.c), 5 * a.report.cameraSigmas[0].c);
+    // per point: its rays (every observation of the block, blunders included) and an RMS
+    // without the flagged rays, at the noise level also for the points of the blunders
+    ASSERT_EQ(a.report.pointRays.size(), size_t(a.ids.rows));
+    ASSERT_EQ(a.report.pointRms.size(), size_t(a.ids.rows));
+    int rays = 0;
+    for (int k = 0; k < a.ids.rows; ++k)
+    {
+        rays += a.report.pointRays[k];
+        EXPECT_GE(a.report.pointRays[k], 2);
+        EXPECT_LT(a.report.pointRms[k], 1.0) << "point " << a.ids.at<int>(k);
+    }
+    EXPECT_EQ(rays, b.observations.rows);
 }
 
 TEST(BundleBadInput, ClearErrorsAndInputsUntouched)

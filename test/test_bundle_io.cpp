@@ -122,13 +122,17 @@ TEST(BundleIo, ResultFileHoldsEveryOutputAndOpenCVsForm)
         Mat table;
         fs["points"] >> table;
         ASSERT_EQ(table.rows, a.points.rows);
-        ASSERT_EQ(table.cols, 7);
+        ASSERT_EQ(table.cols, 9);
         for (int k = 0; k < table.rows; ++k)
+        {
             for (int j = 0; j < 3; ++j)
             {
                 EXPECT_EQ(table.at<double>(k, 1 + j), a.points.at<double>(k, j));
                 EXPECT_EQ(table.at<double>(k, 4 + j), a.sigmas.at<double>(k, j));
             }
+            EXPECT_EQ(table.at<double>(k, 7), a.report.pointRays[k]);
+            EXPECT_EQ(table.at<double>(k, 8), a.report.pointRms[k]);
+        }
         const FileNode r = fs["report"];
         EXPECT_EQ((double)r["sigma0_px"], a.report.sigma0);
         EXPECT_EQ((double)r["rms_px"], a.report.rmsError);

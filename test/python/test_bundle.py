@@ -108,7 +108,8 @@ def test_struct_fields_round_trip(rs, api_decl, name):
     obj = rs.struct_class(name)()
     values = {"double": 0.375, "int": 7, "bool": True, "Size": (640, 480), "Vec2d": (0.25, 0.5),
               "Vec3d": (1.5, -2.5, 3.5), "Vec3i": (4, -5, 6), "std::string": "a b",
-              "std::vector<int>": [3, 1, 2], "std::vector<std::string>": ("x", "y z"),
+              "std::vector<int>": [3, 1, 2], "std::vector<double>": [0.5, -1.25],
+              "std::vector<std::string>": ("x", "y z"),
               "Matx33d": np.arange(9.0).reshape(3, 3)}
     for ctype, field in structs[name].fields:
         assert hasattr(obj, field), f"{name}.{field}"
@@ -121,7 +122,7 @@ def test_struct_fields_round_trip(rs, api_decl, name):
         assert ctype in values, f"{name}.{field}: no test value for {ctype}"
         setattr(obj, field, values[ctype])
         back = getattr(obj, field)
-        if ctype in ("Matx33d", "std::vector<int>"):
+        if ctype in ("Matx33d", "std::vector<int>", "std::vector<double>"):
             assert np.array_equal(np.asarray(back), values[ctype]), f"{name}.{field}"
         else:
             assert back == values[ctype], f"{name}.{field}"
@@ -388,7 +389,9 @@ def test_bundle_files(rs, small_block, tmp_path):
     assert np.array_equal(cam.getNode("camera_matrix").mat(), K)
     assert np.array_equal(cam.getNode("dist_coeffs").mat(), d)
     table = fs.getNode("points").mat()
-    assert np.array_equal(table[:, 1:4], points) and np.array_equal(table[:, 4:], sigmas)
+    assert np.array_equal(table[:, 1:4], points) and np.array_equal(table[:, 4:7], sigmas)
+    assert np.array_equal(table[:, 7], report.pointRays)
+    assert np.array_equal(table[:, 8], report.pointRms)
     assert fs.getNode("report").getNode("sigma0_px").real() == sigma0
     fs.release()
     rs.writeBundleColmap(str(tmp_path / "colmap"), small_block.observations, cal, names, adj, pids,

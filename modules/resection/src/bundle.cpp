@@ -166,13 +166,16 @@ void residualStatistics(const Network& net, const std::vector<Vec2d>& v, double 
     for (const Vec2d& r : v)
         sum += r.dot(r);
     report.sigma0 = std::sqrt(sum / redundancy);
-    std::vector<double> imageSum(net.pose.size(), 0);
+    std::vector<double> imageSum(net.pose.size(), 0), pointSum(net.points.size(), 0);
+    std::vector<int> pointInliers(net.points.size(), 0);
+    report.pointRays.assign(net.points.size(), 0);
     double inlierSum = 0;
     int inliers = 0;
     for (size_t i = 0; i < v.size(); ++i)
     {
         BundleImage& img = images[net.imageIndex[net.obs[i].image]];
         ++img.observations;
+        ++report.pointRays[net.obs[i].point];
         if (std::max(std::abs(v[i][0]), std::abs(v[i][1])) > o.outlierSigmas * report.sigma0)
         {
             ++img.outliers;
@@ -180,6 +183,8 @@ void residualStatistics(const Network& net, const std::vector<Vec2d>& v, double 
             continue;
         }
         imageSum[net.obs[i].image] += v[i].dot(v[i]);
+        pointSum[net.obs[i].point] += v[i].dot(v[i]);
+        ++pointInliers[net.obs[i].point];
         inlierSum += v[i].dot(v[i]);
         ++inliers;
     }
@@ -191,6 +196,10 @@ void residualStatistics(const Network& net, const std::vector<Vec2d>& v, double 
         const int n = img.observations - img.outliers;
         img.rmsError = n ? std::sqrt(imageSum[k] / n) : 0;
     }
+    report.pointRms.assign(net.points.size(), 0);
+    for (size_t p = 0; p < net.points.size(); ++p)
+        if (pointInliers[p])
+            report.pointRms[p] = std::sqrt(pointSum[p] / pointInliers[p]);
 }
 
 double rms(const std::vector<Vec2d>& v)
@@ -304,10 +313,11 @@ double adjustBundle(InputArray observations, const std::vector<InteriorOrientati
     residualStatistics(net, imageResiduals(net), controlTerm, setup.redundancy, options, rep, imgs);
     Precisions pr;
     if (options.precisions && free && setup.unknowns > kFreeNetworkCovarianceLimit)
-        pr.message = format("no standard deviations: the free network's covariance is a dense "
-                            "pseudo-inverse of %d unknowns (at most %d: it grows as their cube, "
-                            "55 s for 2154); give control points or BUNDLE_DATUM_MINIMAL",
-                            setup.unknowns, kFreeNetworkCovarianceLimit);
+        pr.message = format(
+            "no standard deviations: the free network's covariance is a dense "
+            "pseudo-inverse of %d unknowns (at most %d: it grows as their cube, "
+            "55 s for 2154); give control points or BUNDLE_DATUM_MINIMAL",
+            setup.unknowns, kFreeNetworkCovarianceLimit);
     else if (options.precisions)
         pr = networkPrecisions(net, free, options.threads);
     rep.precisionsComputed = pr.computed;

@@ -120,8 +120,9 @@ void writeBundleReport(FileStorage& fs, const BundleReport& r)
     fs << "seconds" << r.seconds << "}";
 }
 
-//! The rows (id, X, Y, Z, sX, sY, sZ) of the adjusted points.
-Mat pointTable(InputArray pointIds, InputArray points, InputArray pointSigmas, const Ctx& c)
+//! The rows (id, X, Y, Z, sX, sY, sZ, rays, rms_px) of the adjusted points.
+Mat pointTable(InputArray pointIds, InputArray points, InputArray pointSigmas,
+               const BundleReport& report, const Ctx& c)
 {
     std::vector<double> ids, xyz, unused;
     readPointOutputs(pointIds, points, noArray(), c, ids, xyz, unused);
@@ -132,7 +133,14 @@ Mat pointTable(InputArray pointIds, InputArray points, InputArray pointSigmas, c
         c.fail("pointSigmas", format("%d rows for %d points", static_cast<int>(s.size() / 3),
                                      static_cast<int>(ids.size())));
     s.resize(xyz.size(), 0.0);
-    Mat table(static_cast<int>(ids.size()), 7, CV_64F);
+    const size_t n = ids.size();
+    if ((!report.pointRays.empty() && report.pointRays.size() != n) ||
+        (!report.pointRms.empty() && report.pointRms.size() != n))
+        c.fail("report.pointRays",
+               format("%d rays and %d RMS values for %d points",
+                      static_cast<int>(report.pointRays.size()),
+                      static_cast<int>(report.pointRms.size()), static_cast<int>(n)));
+    Mat table(static_cast<int>(n), 9, CV_64F);
     for (int k = 0; k < table.rows; ++k)
     {
         double* row = table.ptr<double>(k);
@@ -142,6 +150,8 @@ Mat pointTable(InputArray pointIds, InputArray points, InputArray pointSigmas, c
             row[1 + j] = xyz[3 * k + j];
             row[4 + j] = s[3 * k + j];
         }
+        row[7] = report.pointRays.empty() ? 0 : report.pointRays[k];
+        row[8] = report.pointRms.empty() ? 0 : report.pointRms[k];
     }
     return table;
 }
@@ -178,7 +188,7 @@ void writeBundleResult(const String& filename, const std::vector<String>& imageN
         c.fail("report.cameraSigmas", format("has %d entries for %d calibrated camera(s)",
                                              static_cast<int>(report.cameraSigmas.size()),
                                              static_cast<int>(calibrated.size())));
-    const Mat table = pointTable(pointIds, points, pointSigmas, c);
+    const Mat table = pointTable(pointIds, points, pointSigmas, report, c);
     FileStorage fs;
     openWrite(fs, filename, "writeBundleResult");
     fs << "cameras"

@@ -184,6 +184,10 @@ struct CV_EXPORTS_W_SIMPLE BundleReport
     CV_PROP_RW std::vector<std::string> correlations;
     //! Observation rows (input order) flagged as outliers.
     CV_PROP_RW std::vector<int> outliers;
+    //! Rays of each adjusted point (order of adjustedPointIds), outliers included.
+    CV_PROP_RW std::vector<int> pointRays;
+    //! RMS residual of each adjusted point over its rays, outliers excluded (0 if none), pixels.
+    CV_PROP_RW std::vector<double> pointRms;
     //! Ids of the points not adjusted: fewer than minRays rays, or no approximation.
     CV_PROP_RW std::vector<int> weakPoints;
     CV_PROP_RW double controlRms;        //!< RMS of the control residuals, object units (0: fixed)

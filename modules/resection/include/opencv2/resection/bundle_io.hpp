@@ -26,7 +26,8 @@ file").
 their standard deviations (`sigma`), and OpenCV's form (`camera_matrix` 3x3, `dist_coeffs` 1x5,
 `opencv_fit_rms_px` of interiorToOpenCV()); `images`: per photograph name, adjusted, camera, R
 (world -> camera, OpenCV), centre, angles_deg, angle_order by name, their standard deviations,
-rms_px, observations, outliers; `points`: an opencv-matrix of rows (id, X, Y, Z, sX, sY, sZ);
+rms_px, observations, outliers; `points`: an opencv-matrix of rows (id, X, Y, Z, sX, sY, sZ, rays,
+rms_px);
 `report`: every BundleReport field (sigma0_px, rms_px, iterations, seconds, datum by name, ...).
 
 @param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).

@@ -26,6 +26,7 @@ cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll);
 void fuzzInteriorToOpenCV(Tape& t, Call& c);
 void fuzzInteriorFromOpenCV(Tape& t, Call& c);
 void fuzzAdjustBundle(Tape& t, Call& c);
+void fuzzInteriorFromBlockCamera(Tape& t, Call& c);
 
 /** Independent reference of angles.hpp: M of (Omega, Phi, Kappa) in a fixed order from the
 elementary passive matrices [w] = Rx(-w), [p] = Ry(-p), [k] = Rz(-k) (Hattori & Seki eq. 13). */

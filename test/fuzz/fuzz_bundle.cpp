@@ -189,9 +189,6 @@ void pickBundleCameras(Tape& t, Call& c, BundleCase& b)
         b.cameras.assign(2, io), c.bad(BAD_COUNT, "2 cameras for more photographs");
     else
         b.cameras.assign(1, io);
-    if (io.pixelSize != cv::Vec2d(0, 0))  // the scene's pixels are 5 um
-        for (r::InteriorOrientation& k : b.cameras)
-            k.c = io.c;
 }
 
 //! Observation edits (hostile) and control points (none, 4 true ones; hostile NaN).
@@ -274,6 +271,36 @@ void fuzzInteriorToOpenCV(Tape& t, Call& c)
         c.finite("cameraMatrix", K.ptr<double>(), 9);
     if (d.total() == 5)
         c.finite("distCoeffs", d.ptr<double>(), 5);
+}
+
+void fuzzInteriorFromBlockCamera(Tape& t, Call& c)
+{
+    r::BlockCamera cam;
+    cam.imageSize = cv::Size(1000, 800);
+    cam.principalDistance = 1000;
+    const int choice = t.choose(12, 6);
+    c.note("blockCamera:" + std::to_string(choice));
+    switch (choice)
+    {
+    case 1: cam.pixelSize = cv::Vec2d(0.005, 0.005), cam.principalDistance = 5; break;
+    case 2: cam.principalPoint = cv::Point2d(512.5, 390.25); break;
+    case 3: cam.pixelSize = cv::Vec2d(0.005, 0.0051), cam.principalDistance = 5; break;
+    case 6: cam.principalDistance = 0, c.bad(BAD_PARAM, "principalDistance 0"); break;
+    case 7: cam.principalDistance = kNaN, c.bad(BAD_NONFINITE, "principalDistance NaN"); break;
+    case 8: cam.imageSize = cv::Size(-3, 800), c.bad(BAD_PARAM, "imageSize -3x800"); break;
+    case 9: cam.pixelSize = cv::Vec2d(-1, 0.005), c.bad(BAD_PARAM, "pixelSize < 0"); break;
+    case 10: cam.principalPoint = cv::Point2d(1e300, 0), c.bad(BAD_PARAM, "pp 1e300"); break;
+    case 11: cam.principalDistance = 1e300, c.bad(BAD_PARAM, "principalDistance 1e300"); break;
+    default: break;
+    }
+    r::InteriorOrientation io;
+    if (!c.run([&] { io = r::interiorFromBlockCamera(cam); }))
+        return;
+    c.expectRejected(kBundleThrows);
+    const std::vector<double> v = interiorValues(io);
+    c.finite("io", v.data(), v.size());
+    c.contract(io.c == cam.principalDistance && io.K1 == 0 && io.P1 == 0,
+               "c is the principal distance, no distortion");
 }
 
 void fuzzInteriorFromOpenCV(Tape& t, Call& c)

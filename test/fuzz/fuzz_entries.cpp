@@ -57,6 +57,7 @@ const std::vector<Entry>& entries()
         {"interiorToOpenCV", fuzzInteriorToOpenCV},
         {"interiorFromOpenCV", fuzzInteriorFromOpenCV},
         {"adjustBundle", fuzzAdjustBundle},
+        {"interiorFromBlockCamera", fuzzInteriorFromBlockCamera},
     };
     return table;
 }

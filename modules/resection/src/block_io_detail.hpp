@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,9 @@ struct ColmapView
 
 //! The pixel of a point x_cam = R (X - C) (x_cam[2] > 0) on the camera of photograph `image`.
 using ColmapProjector = std::function<Point2d(int image, const Vec3d& xCam)>;
+
+//! A stream for COLMAP's text files: classic locale, 17 significant digits.
+std::ostringstream textStream();
 
 /** cameras.txt (one line "MODEL WIDTH HEIGHT PARAMS..." per camera, CAMERA_ID = index + 1),
 images.txt and points3D.txt in `directory` (created if missing); observations farther than

@@ -94,9 +94,8 @@ void checkInterior(const InteriorOrientation& io, const char* name)
         CV_Error(Error::StsBadArg, format("%s.imageSize = %d x %d is not positive", name,
                                           io.imageSize.width, io.imageSize.height));
     // pixel sizes from 1 pm to 1 m (mm per pixel)
-    if (!(io.pixelSize == Vec2d(0, 0) ||
-          (io.pixelSize[0] >= 1e-9 && io.pixelSize[1] >= 1e-9 && io.pixelSize[0] <= 1e3 &&
-           io.pixelSize[1] <= 1e3)))
+    if (!(io.pixelSize == Vec2d(0, 0) || (io.pixelSize[0] >= 1e-9 && io.pixelSize[1] >= 1e-9 &&
+                                          io.pixelSize[0] <= 1e3 && io.pixelSize[1] <= 1e3)))
         CV_Error(Error::StsBadArg,
                  format("%s.pixelSize = (%g, %g) is neither (0, 0) nor in [1e-9, 1e3] mm", name,
                         io.pixelSize[0], io.pixelSize[1]));
@@ -108,8 +107,8 @@ void checkInterior(const InteriorOrientation& io, const char* name)
     const Vec2d upp = unitsPerPixel(io);
     const double pixels = std::max(io.c / upp[0], io.c / upp[1]);
     if (!(pixels >= 1e-3 && pixels <= 1e9))
-        CV_Error(Error::StsBadArg, format("%s.c = %g: %g pixels, outside [1e-3, 1e9]", name,
-                                          io.c, pixels));
+        CV_Error(Error::StsBadArg,
+                 format("%s.c = %g: %g pixels, outside [1e-3, 1e9]", name, io.c, pixels));
     const double s = normalisingRadius(io);
     for (int k : {1, 2})
         if (!(std::abs(v[k]) <= 1e9 * std::min(upp[0], upp[1])))
@@ -119,8 +118,8 @@ void checkInterior(const InteriorOrientation& io, const char* name)
     for (int k = 3; k < 8; ++k)
         if (!(std::abs(v[k]) * publicScale(k, s) <= 100))
             CV_Error(Error::StsBadArg,
-                     format("%s.%s = %g: %g half-diagonals at the image corner (at most 100)",
-                            name, kInteriorNames[k], v[k], std::abs(v[k]) * publicScale(k, s)));
+                     format("%s.%s = %g: %g half-diagonals at the image corner (at most 100)", name,
+                            kInteriorNames[k], v[k], std::abs(v[k]) * publicScale(k, s)));
     if (!(std::abs(io.B1) < 0.5))
         CV_Error(Error::StsBadArg, format("%s.B1 = %g: an affinity of 50 %% or more", name, io.B1));
     if (!(std::abs(io.B2) < 0.5))

@@ -159,9 +159,7 @@ Mat pointTable(InputArray pointIds, InputArray points, InputArray pointSigmas,
 //! The cameras.txt line of a calibrated camera: OPENCV or FULL_OPENCV, no skew.
 std::string colmapCameraLine(const Matx33d& K, const Mat& d, const Size& size)
 {
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s.precision(17);
+    std::ostringstream s = textStream();
     const double* k = d.ptr<double>();
     const bool full = k[4] != 0;
     s << (full ? "FULL_OPENCV " : "OPENCV ") << size.width << " " << size.height << " " << K(0, 0)

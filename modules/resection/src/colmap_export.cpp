@@ -88,14 +88,6 @@ Point2d principalPixels(const BlockCamera& cam)
                : Point2d(0.5 * cam.imageSize.width, 0.5 * cam.imageSize.height);
 }
 
-std::ostringstream textStream()
-{
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s.precision(17);
-    return s;
-}
-
 void writeText(const char* function, const std::filesystem::path& path, const std::string& text)
 {
     std::ofstream f(path, std::ios::binary);
@@ -264,6 +256,14 @@ void checkColmapImages(const std::vector<ColmapView>& images, const std::vector<
 }
 
 }  // namespace
+
+std::ostringstream textStream()
+{
+    std::ostringstream s;
+    s.imbue(std::locale::classic());
+    s.precision(17);
+    return s;
+}
 
 void writeColmapFiles(const char* function, const String& directory, const Mat& obs,
                       const std::vector<std::string>& cameraLines,

@@ -23,8 +23,10 @@ namespace {
 
 // The kernel on three rays, in the frame of the control points centred and scaled by
 // detail::pointFrame (the resection is similarity-invariant: any magnitude solves alike); the
-// solutions' stations are mapped back to object coordinates.
-void solveKernel(const Vec3d* X, const Vec3d* rays, std::vector<core::P3PSolution>& solutions)
+// solutions' stations are mapped back to object coordinates. With `pope`, each solution also gets
+// the Pope parameters of the paper's rotation (eqs. 46-55), and its R becomes their matrix (eq. 38).
+void solveKernel(const Vec3d* X, const Vec3d* rays, std::vector<core::P3PSolution>& solutions,
+                 std::vector<Vec4d>* pope)
 {
     Vec3d centre;
     double scale = 1.0;
@@ -38,8 +40,19 @@ void solveKernel(const Vec3d* X, const Vec3d* rays, std::vector<core::P3PSolutio
     }
     solutions.reserve(4);
     core::solveP3PZengWang(objectPoints, bearings, solutions);
+    if (pope)
+        pope->clear();
     for (core::P3PSolution& s : solutions)
+    {
+        if (pope)
+        {
+            const Eigen::Vector4d q = core::popeParameters(objectPoints, bearings, s);
+            s.R = core::popeMatrix(q);
+            pope->push_back(Vec4d(q[0], q[1], q[2], q[3]));
+        }
         s.station = Eigen::Vector3d(centre[0], centre[1], centre[2]) + scale * s.station;
+        s.distances *= scale;
+    }
 }
 
 // Fourth-point check: the measured ray4 = (x, y, z0) (z0 = 1 OpenCV, -f photogrammetric) against
@@ -99,7 +112,8 @@ int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double 
     detail::checkRayTriple(rays, n, "imageCoordinates");
 
     std::vector<core::P3PSolution> kernel;
-    solveKernel(X, rays, kernel);
+    std::vector<Vec4d> pope;
+    solveKernel(X, rays, kernel, &pope);
     std::vector<double> errors(kernel.size(), -1.0);
     if (n == 4)
         for (size_t i = 0; i < kernel.size(); ++i)
@@ -115,7 +129,7 @@ int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double 
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c)
                 eo.R(r, c) = s.R(r, c);
-        eo.pope = Vec4d(s.pope[0], s.pope[1], s.pope[2], s.pope[3]);
+        eo.pope = pope[i];
         eo.n = s.n;
         eo.fourthPointError = errors[i];
         solutions.push_back(eo);
@@ -141,7 +155,7 @@ int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraM
     detail::checkRayTriple(rays, n, "imagePoints");
 
     std::vector<core::P3PSolution> kernel;
-    solveKernel(X, rays, kernel);
+    solveKernel(X, rays, kernel, nullptr);
     std::vector<double> errors(kernel.size(), -1.0);
     if (n == 4)
         for (size_t i = 0; i < kernel.size(); ++i)

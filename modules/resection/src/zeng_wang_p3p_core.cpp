@@ -18,6 +18,8 @@ namespace core {
 
 namespace {
 
+inline double largest(double a, double b, double c) { return std::max(std::max(a, b), c); }
+
 // Distances R1, R2, R3 from the station to the control points (eqs. 12-14 unknowns).
 struct Distances
 {
@@ -37,20 +39,14 @@ struct CosineLaw
         f[2] = r[2] * r[2] - F1 * r[2] * r[0] + r[0] * r[0] - L2s;  // eq. 14
     }
 
-    double maxResidual(const double* r) const
-    {
-        double f[3];
-        residuals(r, f);
-        return std::max({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
-    }
-
     // Newton steps on eqs. 12-14 (Cramer's rule on the 3x3 Jacobian), each kept only if it
-    // lowers the residual. Removes the error tail of the square roots of eqs. 28-31.
-    void polish(double* r) const
+    // lowers the residual. Removes the error tail of the square roots of eqs. 28-31. Returns the
+    // residual of the polished r.
+    double polish(double* r) const
     {
         double f[3];
         residuals(r, f);
-        double best = std::max({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
+        double best = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
         double x[3] = {r[0], r[1], r[2]};
         for (int it = 0; it < 12 && best > 0.0; ++it)
         {
@@ -60,7 +56,7 @@ struct CosineLaw
             // J = [j00 j01 0; 0 j11 j12; j20 0 j22]
             const double det = j00 * (j11 * j22) - j01 * (-j12 * j20);
             if (det == 0.0 || !std::isfinite(det))
-                return;
+                return best;
             const double inv = 1.0 / det;
             const double d0 = (f[0] * (j11 * j22) - j01 * (f[1] * j22 - j12 * f[2])) * inv;
             const double d1 = (j00 * (f[1] * j22 - j12 * f[2]) - f[0] * (-j12 * j20)) * inv;
@@ -70,9 +66,9 @@ struct CosineLaw
             x[1] -= d1;
             x[2] -= d2;
             residuals(x, f);
-            const double nb = std::max({std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
+            const double nb = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
             if (!std::isfinite(nb))
-                return;
+                return best;
             if (nb < best)
             {
                 best = nb;
@@ -81,10 +77,11 @@ struct CosineLaw
                 r[2] = x[2];
             }
             // Converged: quadratic convergence makes a further step negligible.
-            if (std::max({std::abs(d0), std::abs(d1), std::abs(d2)}) <=
-                1e-13 * std::max({x[0], x[1], x[2]}))
-                return;
+            if (largest(std::abs(d0), std::abs(d1), std::abs(d2)) <=
+                1e-13 * largest(x[0], x[1], x[2]))
+                return best;
         }
+        return best;
     }
 };
 
@@ -113,8 +110,8 @@ int distanceRoots(double b, double c, double scale, double* t)
 int mergeDuplicates(Distances* d, double* residual, int count, double length)
 {
     auto distance = [&](int a, int b) {
-        return std::max({std::abs(d[a].r[0] - d[b].r[0]), std::abs(d[a].r[1] - d[b].r[1]),
-                         std::abs(d[a].r[2] - d[b].r[2])});
+        return largest(std::abs(d[a].r[0] - d[b].r[0]), std::abs(d[a].r[1] - d[b].r[1]),
+                       std::abs(d[a].r[2] - d[b].r[2]));
     };
     auto removeWorse = [&](int a, int b) {
         const int drop = residual[a] <= residual[b] ? b : a;
@@ -142,39 +139,51 @@ int mergeDuplicates(Distances* d, double* residual, int count, double length)
     return count;
 }
 
-// Station from three spheres (eqs. 32-37), solved in a frame of the control-point plane so that
-// no orientation of that plane is special (the printed 2x2 elimination fails for vertical planes).
-// The frame depends on the control points only and is built once per resection.
-// The mixed-product test (T of the paper) takes the side on which the points 1, 2, 3 appear with
-// the handedness of their rays: sign det[X1-S, X2-S, X3-S] = sign det[u1, u2, u3].
-struct SphereIntersection
+// Rotation and station from the three distances by aligning two triads: with a = P2 - P1,
+// b = P3 - P1 and the camera-side sides a' = R2 u2 - R1 u1, b' = R3 u3 - R1 u1, the rotation maps
+// [a, b, a x b] onto [a', b', a' x b'], so R = [a', b', a' x b'] [a, b, a x b]^-1, and the station
+// is S = P1 - R^T R1 u1 (Xc = R (X - S)). The object triad and its inverse depend on the control
+// points only and are formed once per resection. This replaces the sphere intersection of
+// eqs. 32-37 and the Pope-Hinsken rotation of eqs. 46-55 (computed on request, popeParameters()):
+// distances that satisfy eqs. 12-14 make the two triangles congruent, so R is a rotation and the
+// station lies on the side of the plane of 1, 2, 3 from which the rays are seen, with no side test.
+struct TriadAlignment
 {
-    Eigen::Vector3d p1, ex, ey, ez;  // point 1; ex along 12, ey in the plane, ez its normal
-    double d, i, j;                  // P2 = p1 + d ex, P3 = p1 + i ex + j ey
-    double half_d, half_j;           // 1 / (2 d), 1 / (2 j)
+    Eigen::Vector3d p1;
+    Eigen::Matrix3d inverse;  // [a, b, a x b]^-1, rows (b x n, n x a, n) / |n|^2 with n = a x b
 
-    explicit SphereIntersection(const Eigen::Matrix3d& P) : p1(P.col(0))
+    explicit TriadAlignment(const Eigen::Matrix3d& P) : p1(P.col(0))
     {
-        ex = P.col(1) - p1;
-        d = ex.norm();
-        ex /= d;
-        const Eigen::Vector3d v = P.col(2) - p1;
-        i = ex.dot(v);
-        ey = v - i * ex;
-        j = ey.norm();
-        ey /= j;
-        ez = ex.cross(ey);
-        half_d = 0.5 / d;
-        half_j = 0.5 / j;
+        const Eigen::Vector3d a = P.col(1) - p1, b = P.col(2) - p1, n = a.cross(b);
+        const double inv = 1.0 / n.squaredNorm();
+        inverse.row(0) = b.cross(n) * inv;
+        inverse.row(1) = n.cross(a) * inv;
+        inverse.row(2) = n * inv;
     }
 
-    Eigen::Vector3d station(const double* r, double raySign) const
+    // Pose of the distances r along the unit rays u; false when R is not a rotation to 1e-6 (a
+    // distance triple inconsistent with eqs. 12-14 to that level, e.g. the roots near the spindle
+    // torus within ~1e-5 of a control point, whose rays cannot be reproduced in double precision).
+    bool pose(const double* r, const Eigen::Matrix3d& u, Eigen::Matrix3d& R,
+              Eigen::Vector3d& station) const
     {
-        const double x = ((r[0] - r[1]) * (r[0] + r[1]) + d * d) * half_d;
-        const double y = ((r[0] - r[2]) * (r[0] + r[2]) + i * i + j * j - 2.0 * i * x) * half_j;
-        const double z = std::sqrt(std::max(0.0, (r[0] - x) * (r[0] + x) - y * y));
-        // det[P1-S, P2-S, P3-S] = -(+-z) d j, so the side is -sign(det u).
-        return p1 + x * ex + y * ey - std::copysign(z, raySign) * ez;
+        const Eigen::Vector3d y1 = r[0] * u.col(0);
+        Eigen::Matrix3d Y;
+        Y.col(0) = r[1] * u.col(1) - y1;
+        Y.col(1) = r[2] * u.col(2) - y1;
+        Y.col(2) = Y.col(0).cross(Y.col(1));
+        R.noalias() = Y * inverse;
+        // Largest entry of R R^T - I (its six distinct entries).
+        double error = 0.0;
+        for (int i = 0; i < 3; ++i)
+            for (int j = i; j < 3; ++j)
+                error = std::max(error, std::abs(R.row(i).dot(R.row(j)) - (i == j ? 1.0 : 0.0)));
+        if (!(error <= 2e-6))
+            return false;
+        if (error > 1e-14)
+            R = 1.5 * R - 0.5 * (R * R.transpose()) * R;  // one Newton-Schulz step onto SO(3)
+        station = p1 - R.transpose() * y1;
+        return true;
     }
 };
 
@@ -244,57 +253,65 @@ Eigen::Vector4d popeFromRays(const Eigen::Matrix3d& objectRays, const Eigen::Mat
     return pope[0] < 0 ? Eigen::Vector4d(-pope) : pope;
 }
 
-}  // namespace
-
-int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
-                     std::vector<P3PSolution>& solutions)
+// The control points labelled so that side L2 = |31| is the longest: eq. 21 divides by L2^2
+// (K12, K32), and a short L2 makes its coefficients huge and cancel (a root pair 1.6e-4 apart was
+// lost with |31| = 0.04 |12|). The labelling does not change the solutions; perm[k] is the
+// caller's index of point k. u holds the unit rays in the same labelling.
+struct LabelledPoints
 {
-    if (!objectPoints.allFinite() || !bearings.allFinite())
-        return 0;
-    // Reduce to the centroid: with world coordinates ~1e5 m the sphere intersection loses digits.
-    const Eigen::Vector3d centroid = objectPoints.rowwise().mean();
-    // Label the points so that side L2 = |31| is the longest: eq. 21 divides by L2^2 (K12, K32),
-    // and a short L2 makes its coefficients huge and cancel (a root pair 1.6e-4 apart was lost
-    // with |31| = 0.04 |12|). The labelling does not change the solutions; perm[k] is the
-    // caller's index of point k.
+    Eigen::Matrix3d P, u;
+    int perm[3] = {0, 1, 2};
+};
+
+// False for input that makes no resection: non-finite values, a zero ray, coplanar rays (the
+// station in the plane of the control points), coincident or collinear control points.
+bool labelPoints(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
+                 LabelledPoints& in, CosineLaw& law)
+{
     const double s12 = (objectPoints.col(0) - objectPoints.col(1)).squaredNorm();
     const double s23 = (objectPoints.col(1) - objectPoints.col(2)).squaredNorm();
     const double s31 = (objectPoints.col(2) - objectPoints.col(0)).squaredNorm();
-    int perm[3] = {0, 1, 2};
+    int* perm = in.perm;
+    law.L1s = s23, law.L2s = s31, law.L3s = s12;  // eqs. 2-4: |23|^2, |31|^2, |12|^2
     if (s12 > s31 && s12 >= s23)
+    {
         perm[1] = 2, perm[2] = 1;  // (1, 3, 2): the new |31| is the old |21|
+        law.L2s = s12, law.L3s = s31;
+    }
     else if (s23 > s31)
+    {
         perm[0] = 1, perm[1] = 0;  // (2, 1, 3): the new |31| is the old |32|
-    Eigen::Matrix3d P, u;
+        law.L1s = s31, law.L2s = s23;
+    }
     for (int k = 0; k < 3; ++k)
     {
-        P.col(k) = objectPoints.col(perm[k]) - centroid;
+        in.P.col(k) = objectPoints.col(perm[k]);
         const double nk = bearings.col(perm[k]).norm();
-        if (!(nk > 0.0))
-            return 0;
-        u.col(k) = bearings.col(perm[k]) * (1.0 / nk);
+        if (!(nk > 0.0 && nk < HUGE_VAL))
+            return false;
+        in.u.col(k) = bearings.col(perm[k]) * (1.0 / nk);
     }
-    const double raySign = u.determinant();
-    if (raySign == 0.0)
-        return 0;
-
-    CosineLaw law;
+    if (in.u.determinant() == 0.0)
+        return false;
+    const Eigen::Matrix3d& P = in.P;
+    const Eigen::Matrix3d& u = in.u;
     law.D1 = 2.0 * u.col(0).dot(u.col(1));  // eq. 10
     law.E1 = 2.0 * u.col(1).dot(u.col(2));
     law.F1 = 2.0 * u.col(2).dot(u.col(0));
-    law.L1s = (P.col(1) - P.col(2)).squaredNorm();  // eqs. 2-4
-    law.L2s = (P.col(2) - P.col(0)).squaredNorm();
-    law.L3s = (P.col(0) - P.col(1)).squaredNorm();
     const double scale = law.L1s + law.L2s + law.L3s;
-    if (!(law.L1s > 0.0 && law.L2s > 0.0 && law.L3s > 0.0))
-        return 0;
-    if ((P.col(1) - P.col(0)).cross(P.col(2) - P.col(0)).squaredNorm() <= 1e-24 * scale * scale)
-        return 0;  // collinear control points
+    // Also false for non-finite input: a NaN or infinity reaches the sides or the cosines.
+    if (!(law.L1s > 0.0 && law.L2s > 0.0 && law.L3s > 0.0) || !std::isfinite(scale) ||
+        !std::isfinite(law.D1 + law.E1 + law.F1))
+        return false;
+    return (P.col(1) - P.col(0)).cross(P.col(2) - P.col(0)).squaredNorm() > 1e-24 * scale * scale;
+}
 
+// Quartic N[0] n^4 + ... + N[4] = 0 in n = R3 / R1 (eq. 21, coefficients corrected; it is
+// Grunert's quartic).
+void distanceRatioQuartic(const CosineLaw& law, double N[5])
+{
     const double D1 = law.D1, E1 = law.E1, F1 = law.F1;
     const double K12 = law.L1s / law.L2s, K32 = law.L3s / law.L2s;
-    // Quartic in n = R3 / R1 (eq. 21, coefficients corrected; it is Grunert's quartic).
-    double N[5];
     N[0] = (1 - K12 + K32) * (1 - K12 + K32) - K32 * E1 * E1;
     N[1] = K32 * F1 * (E1 * E1 - 2 - 2 * K32 + 4 * K12) + K12 * (D1 * E1 + 2 * F1 - 2 * K12 * F1) +
            D1 * E1 * (K32 - 1);
@@ -303,104 +320,103 @@ int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d&
     N[3] = K32 * (2 * F1 - 2 * K32 * F1 + D1 * E1 + 4 * K12 * F1) +
            K12 * (D1 * E1 - 2 * K12 * F1 + F1 * D1 * D1 - 2 * F1) - D1 * E1;
     N[4] = (K32 - K12 - 1) * (K32 - K12 - 1) - K12 * D1 * D1;
-    double roots[4];
-    const int nroots = positiveQuarticRoots(N, roots);  // eq. 27 for n > 0
+}
 
-    // Distances (R1, R2, R3) of every root (eqs. 28-31), polished on eqs. 12-14.
-    Distances found[16];
-    double residual[16];
-    int nfound = 0;
-    const double acceptPolished = 1e-10 * scale;
-    for (int k = 0; k < nroots; ++k)
+// Distances (R1, R2, R3) of the root n (eqs. 28-31), polished on eqs. 12-14; appended to d with
+// their residual. R2 from eq. 30 (with R1): the root that also satisfies eq. 13 is kept; both are
+// kept when both do (a double root n carries two solutions; copies merge later). Eq. 31 (with R3)
+// serves when neither root of eq. 30 fits (its discriminant lost to rounding). Returns the count.
+int distancesOfRoot(const CosineLaw& law, double n, double scale, Distances* d, double* residual)
+{
+    const double den = n * n - law.F1 * n + 1.0;
+    if (!(den > 0.0))
+        return 0;
+    const double R1 = std::sqrt(law.L2s / den);  // eq. 28
+    const double R3 = n * R1;                    // eq. 29
+    // Eqs. 12 and 14 hold by construction for R2 of eq. 30 (eqs. 13 and 14 for that of eq. 31):
+    // the fit is the residual of the remaining equation.
+    double cand[2];
+    int ncand = distanceRoots(law.D1 * R1, R1 * R1 - law.L3s, scale, cand);
+    double fit[2] = {HUGE_VAL, HUGE_VAL};
+    for (int i = 0; i < ncand; ++i)
+        if (cand[i] > 0.0)
+            fit[i] = std::abs(cand[i] * (cand[i] - law.E1 * R3) + R3 * R3 - law.L1s);  // eq. 13
+    if (std::min(fit[0], fit[1]) > 1e-3 * scale)
     {
-        const double n = roots[k];
-        const double den = n * n - F1 * n + 1.0;
-        if (!(den > 0.0))
-            continue;
-        const double R1 = std::sqrt(law.L2s / den);  // eq. 28
-        const double R3 = n * R1;                    // eq. 29
-        // R2 from eq. 30 (with R1) and from eq. 31 (with R3); a candidate is kept when it also
-        // satisfies the other equation. A double root n can carry two valid R2.
-        // R2 from eq. 30 (with R1): the root that also satisfies eq. 13 is kept; both are kept
-        // when both do (a double root n carries two solutions). Eq. 31 (with R3) serves when
-        // neither root of eq. 30 fits (its discriminant lost to rounding).
-        double cand[2];
-        int ncand = distanceRoots(D1 * R1, R1 * R1 - law.L3s, scale, cand);
-        double fit[2] = {HUGE_VAL, HUGE_VAL};
+        ncand = distanceRoots(law.E1 * R3, R3 * R3 - law.L1s, scale, cand);
         for (int i = 0; i < ncand; ++i)
-        {
-            const double r[3] = {R1, cand[i], R3};
-            if (cand[i] > 0.0)
-                fit[i] = law.maxResidual(r);
-        }
-        if (std::min(fit[0], fit[1]) > 1e-3 * scale)
-        {
-            ncand = distanceRoots(E1 * R3, R3 * R3 - law.L1s, scale, cand);
-            for (int i = 0; i < ncand; ++i)
-            {
-                const double r[3] = {R1, cand[i], R3};
-                fit[i] = cand[i] > 0.0 ? law.maxResidual(r) : HUGE_VAL;
-            }
-        }
-        for (int i = 0; i < ncand; ++i)
-        {
-            // Both roots that fit: the second is a solution of its own at a double (or a
-            // near-double, whose partner the quartic may return as one) root; copies merge below.
-            if (fit[i] > 1e-3 * scale)
-                continue;
-            Distances d = {{R1, cand[i], R3}};
-            double* r = d.r;
-            law.polish(r);
-            const double res = law.maxResidual(r);
-            // A distance below 1e-7 of the triangle size puts the station on a control point:
-            // the limit of a root n -> infinity or 0 (N1 or N5 ~ 0), not a resection.
-            const double minDistance = 1e-7 * std::sqrt(scale);
-            if (!(r[0] > minDistance && r[1] > minDistance && r[2] > minDistance) ||
-                !(res <= acceptPolished))
-                continue;
-            found[nfound] = d;
-            residual[nfound++] = res;
-        }
+            fit[i] = cand[i] > 0.0 ? std::abs(R1 * (R1 - law.D1 * cand[i]) + cand[i] * cand[i] -
+                                              law.L3s)  // eq. 12
+                                   : HUGE_VAL;
     }
+    // A distance below 1e-7 of the triangle size puts the station on a control point: the limit
+    // of a root n -> infinity or 0 (N1 or N5 ~ 0), not a resection.
+    const double minDistance = 1e-7 * std::sqrt(scale);
+    int count = 0;
+    for (int i = 0; i < ncand; ++i)
+    {
+        if (fit[i] > 1e-3 * scale)
+            continue;
+        double r[3] = {R1, cand[i], R3};
+        const double res = law.polish(r);
+        if (!(r[0] > minDistance && r[1] > minDistance && r[2] > minDistance) ||
+            !(res <= 1e-10 * scale))
+            continue;
+        d[count] = Distances{{r[0], r[1], r[2]}};
+        residual[count++] = res;
+    }
+    return count;
+}
+
+}  // namespace
+
+int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
+                     std::vector<P3PSolution>& solutions)
+{
+    LabelledPoints in;
+    CosineLaw law;
+    if (!labelPoints(objectPoints, bearings, in, law))
+        return 0;
+    const double scale = law.L1s + law.L2s + law.L3s;
+    double N[5], roots[4];
+    distanceRatioQuartic(law, N);
+    const int nroots = positiveQuarticRoots(N, roots);  // eq. 27 for n > 0
+    Distances found[8];
+    double residual[8];
+    int nfound = 0;
+    for (int k = 0; k < nroots; ++k)
+        nfound += distancesOfRoot(law, roots[k], scale, found + nfound, residual + nfound);
     nfound = mergeDuplicates(found, residual, nfound, std::sqrt(scale));
 
     const size_t first = solutions.size();
-    const SphereIntersection spheres(P);
+    const TriadAlignment triad(in.P);
     for (int k = 0; k < nfound; ++k)
     {
         const double* r = found[k].r;
-        const Eigen::Vector3d station = spheres.station(r, raySign);
-        // Object-side vectors S -> P_c and camera-side vectors R_c u_c: R maps the first onto the
-        // second, and both have length R_c, so the Pope-Hinsken construction (whose differences
-        // ap - al are normal to the axis for any pair of vectors of equal length) needs no unit
-        // vectors.
-        Eigen::Matrix3d objectVectors, imageVectors;
-        for (int c = 0; c < 3; ++c)
-        {
-            objectVectors.col(c) = P.col(c) - station;
-            imageVectors.col(c) = r[c] * u.col(c);
-        }
         P3PSolution sol;
-        sol.pope = popeFromRays(objectVectors, imageVectors);
-        sol.R = popeMatrix(sol.pope);
-        // Every point must be reproduced to 1e-6 of its distance (an angle of 1e-6 rad). Near the
-        // spindle torus (N1 or N5 ~ 0) eqs. 12-14 have true solutions within ~1e-5 of a control
-        // point, whose rays cannot be reproduced in double precision; they and any other ghost
-        // (a station inconsistent with the distances) end here.
-        const Eigen::Matrix3d miss = sol.R * objectVectors - imageVectors;
-        bool reproduced = true;
-        for (int c = 0; c < 3; ++c)
-            reproduced &= miss.col(c).squaredNorm() <= 1e-12 * r[c] * r[c];
-        if (!reproduced)
+        if (!triad.pose(r, in.u, sol.R, sol.station))
             continue;
-        sol.station = station + centroid;
-        double caller[3];  // distances in the caller's labelling
         for (int c = 0; c < 3; ++c)
-            caller[perm[c]] = r[c];
-        sol.n = caller[2] / caller[0];
+            sol.distances[in.perm[c]] = r[c];  // in the caller's labelling
+        sol.n = sol.distances[2] / sol.distances[0];
         solutions.push_back(sol);
     }
     return static_cast<int>(solutions.size() - first);
+}
+
+Eigen::Vector4d popeParameters(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
+                               const P3PSolution& solution)
+{
+    // Object-side vectors S -> P_c and camera-side vectors R_c u_c: R maps the first onto the
+    // second, and both have length R_c, so the Pope-Hinsken construction (whose differences
+    // ap - al are normal to the axis for any pair of vectors of equal length) needs no unit vectors.
+    Eigen::Matrix3d objectVectors, imageVectors;
+    for (int c = 0; c < 3; ++c)
+    {
+        objectVectors.col(c) = objectPoints.col(c) - solution.station;
+        imageVectors.col(c) = solution.distances[c] * bearings.col(c).normalized();
+    }
+    return popeFromRays(objectVectors, imageVectors);
 }
 
 }  // namespace core

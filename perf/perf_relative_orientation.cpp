@@ -20,6 +20,16 @@
 //  BM_Ransac_*                 100 points, 30 % outliers, threshold 1 px: findRelativeOrientation
 //                              (seed 0) and findEssentialMat RANSAC + recoverPose, USAC_DEFAULT +
 //                              recoverPose.
+//  BM_Ransac_*/points:P/outliers:O  the same at P = 200 correspondences and O = 10, 30, 60, 70 %
+//                              outliers (0.5 px, 1 px, confidence 0.999), against findEssentialMat
+//                              RANSAC, USAC_DEFAULT and USAC_ACCURATE + recoverPose. Both sides get
+//                              the same cap of kRowMaxSamples samples (never reached: the
+//                              confidence stops every side) and no minimum count. Counters, from
+//                              one untimed pass over the 200 pairs: success (rotation < 1 degree,
+//                              base < 5 degrees), median rotation error (degrees; pi for a
+//                              failure), and for ours the samples drawn, models scored and the
+//                              CPU time per sample drawn (us). After the ratios of perf/peers.json
+//                              the ratios ours / peer of these rows are printed.
 // After the table the ratios of perf/peers.json (program perf_relative_orientation) are printed
 // from the median CPU time per iteration (less disturbed than the real time on a shared machine):
 // linear step / OpenGV eightpt (the target is <= 1), and the others beside their peers.
@@ -37,10 +47,17 @@
 #include <opengv/relative_pose/methods.hpp>
 #endif
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
+
+#include <opencv2/core/eigen.hpp>
 
 #include "eight_point_core.hpp"
 #include "opencv2/resection/relative.hpp"
@@ -54,6 +71,9 @@ namespace core = cv::resection::core;
 
 constexpr std::uint64_t kSeed = 19930622u;  // the seed of test_relative_orientation.cpp
 constexpr size_t kPairs = 200;
+constexpr int kRowPoints = 200;                   // the RANSAC rows of issue 14, part 4
+constexpr int kRowOutliers[] = {10, 30, 60, 70};  // percent
+constexpr int kRowMaxSamples = 1000000;           // cap of both sides: the confidence decides
 
 // Everything the solvers read for one point count, precomputed once; immutable afterwards.
 struct Problems
@@ -61,6 +81,8 @@ struct Problems
     int points = 0;
     std::vector<std::vector<Eigen::Vector2d>> x1, x2;  // normalised photogrammetric (kernels)
     std::vector<std::vector<cv::Point2d>> p1, p2;      // pixels (cv:: entries)
+    std::vector<Eigen::Matrix3d> R;                    // truth, x2 = R x1 + t
+    std::vector<Eigen::Vector3d> t;
     cv::Matx33d K;
 #if RESECTION_PERF_HAVE_OPENGV
     std::vector<opengv::bearingVectors_t> b1, b2;
@@ -92,6 +114,8 @@ struct Problems
             x2.push_back(b);
             p1.push_back(sp.pixels1());
             p2.push_back(sp.pixels2());
+            R.push_back(sp.R);
+            t.push_back(sp.t);
 #if RESECTION_PERF_HAVE_OPENGV
             for (const Eigen::Vector3d& v : sp.bearings(1))
                 b1[i].push_back(v);
@@ -116,6 +140,8 @@ const Problems& problems(int n)
         for (int n : {8, 12, 50, 200})
             m[n] = std::make_shared<const Problems>(n, 0.0);
         m[-100] = std::make_shared<const Problems>(100, 0.3);  // the RANSAC set
+        for (int o : kRowOutliers)                             // the RANSAC rows: key -(1000 P + O)
+            m[-(1000 * kRowPoints + o)] = std::make_shared<const Problems>(kRowPoints, 0.01 * o);
         return m;
     }();
     return *all.at(n);
@@ -259,6 +285,180 @@ void BM_Ransac_OpenCV_EssentialUsac(benchmark::State& state)
     essentialRecover(state, problems(-100), cv::USAC_DEFAULT);
 }
 
+// ---- the RANSAC rows (points:200/outliers:O) ----------------------------------------------------
+
+const Problems& rowProblems(int outliersPercent)
+{
+    return problems(-(1000 * kRowPoints + outliersPercent));
+}
+
+// Rotation error (degrees) and base error (degrees) of an estimate against pair i's truth; pi
+// (180 degrees) when there is no estimate.
+void poseErrors(const Problems& p, size_t i, const cv::Mat& R, const cv::Mat& t, double& rotation,
+                double& base)
+{
+    rotation = base = 180.0;
+    if (R.rows != 3 || R.cols != 3 || t.total() != 3)
+        return;
+    Eigen::Matrix3d Re;
+    Eigen::Vector3d te;
+    cv::Mat R64, t64;
+    R.convertTo(R64, CV_64F);
+    t.reshape(1, 3).convertTo(t64, CV_64F);
+    cv::cv2eigen(R64, Re);
+    cv::cv2eigen(t64, te);
+    const Eigen::AngleAxisd d(Re.transpose() * p.R[i]);
+    rotation = std::abs(d.angle()) * 180.0 / M_PI;
+    base = std::atan2(te.cross(p.t[i]).norm(), te.dot(p.t[i])) * 180.0 / M_PI;
+}
+
+// Success rate and median rotation error over the 200 pairs (the counters of a row).
+struct RowAccuracy
+{
+    int ok = 0;
+    std::vector<double> rotation;
+    void add(double rot, double base)
+    {
+        ok += rot < 1.0 && base < 5.0 ? 1 : 0;
+        rotation.push_back(rot);
+    }
+    void write(benchmark::State& state) const
+    {
+        std::vector<double> r = rotation;
+        std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+        state.counters["success"] = static_cast<double>(ok) / static_cast<double>(rotation.size());
+        state.counters["median_rot_deg"] = r[r.size() / 2];
+    }
+};
+
+rs::RansacParams rowParams()
+{
+    rs::RansacParams params;
+    params.threshold = 1.0;
+    params.confidence = 0.999;
+    params.maxIterations = kRowMaxSamples;
+    return params;
+}
+
+void ransacRowOurs(benchmark::State& state, int outliersPercent)
+{
+    const Problems& p = rowProblems(outliersPercent);
+    const rs::RansacParams params = rowParams();
+    cv::Mat R, t;
+    std::vector<int> inliers;
+    rs::RelativeOrientation ro;
+    rs::RansacReport report;
+    RowAccuracy acc;
+    double samples = 0.0, scored = 0.0, seconds = 0.0;
+    for (size_t i = 0; i < kPairs; ++i)  // untimed: the counters
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool ok = rs::findRelativeOrientation(p.p1[i], p.p2[i], p.K, cv::noArray(), p.K,
+                                                    cv::noArray(), R, t, ro, inliers, params,
+                                                    rs::RelativeOrientationParams(), report);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        double rot, base;
+        poseErrors(p, i, ok ? R : cv::Mat(), ok ? t : cv::Mat(), rot, base);
+        acc.add(rot, base);
+        samples += report.iterations;
+        scored += report.modelsScored;
+    }
+    size_t i = 0;
+    for (auto _ : state)
+    {
+        rs::findRelativeOrientation(p.p1[i], p.p2[i], p.K, cv::noArray(), p.K, cv::noArray(), R, t,
+                                    ro, inliers, params);
+        benchmark::DoNotOptimize(R.data);
+        if (++i == kPairs)
+            i = 0;
+    }
+    acc.write(state);
+    state.counters["samples"] = samples / kPairs;
+    state.counters["models_scored"] = scored / kPairs;
+    state.counters["us_per_sample"] = 1e6 * seconds / std::max(1.0, samples);
+}
+
+void ransacRowPeer(benchmark::State& state, int outliersPercent, int method)
+{
+    const Problems& p = rowProblems(outliersPercent);
+    cv::Mat R, t, mask;
+    RowAccuracy acc;
+    auto run = [&](size_t i) {
+        cv::setRNGSeed(0);
+        const cv::Mat E = cv::findEssentialMat(p.p1[i], p.p2[i], cv::Mat(p.K), method, 0.999, 1.0,
+                                               kRowMaxSamples, mask);
+        if (E.rows != 3 || E.cols != 3)
+            return false;  // no model, or several stacked (none chosen)
+        cv::recoverPose(E, p.p1[i], p.p2[i], cv::Mat(p.K), R, t, mask);
+        return true;
+    };
+    for (size_t i = 0; i < kPairs; ++i)  // untimed: the counters
+    {
+        const bool ok = run(i);
+        double rot, base;
+        poseErrors(p, i, ok ? R : cv::Mat(), ok ? t : cv::Mat(), rot, base);
+        acc.add(rot, base);
+    }
+    size_t i = 0;
+    for (auto _ : state)
+    {
+        benchmark::DoNotOptimize(run(i));
+        if (++i == kPairs)
+            i = 0;
+    }
+    acc.write(state);
+}
+
+struct RowPeer
+{
+    const char* name;
+    int method;
+};
+constexpr RowPeer kRowPeers[] = {{"BM_Ransac_OpenCV_EssentialRansac", cv::RANSAC},
+                                 {"BM_Ransac_OpenCV_EssentialUsac", cv::USAC_DEFAULT},
+                                 {"BM_Ransac_OpenCV_EssentialUsacAccurate", cv::USAC_ACCURATE}};
+
+std::string rowName(const char* base, int outliersPercent)
+{
+    return std::string(base) + "/points:" + std::to_string(kRowPoints) +
+           "/outliers:" + std::to_string(outliersPercent);
+}
+
+void registerRansacRows()
+{
+    for (int o : kRowOutliers)
+    {
+        benchmark::RegisterBenchmark(rowName("BM_Ransac_FindRelativeOrientation", o).c_str(),
+                                     [o](benchmark::State& s) { ransacRowOurs(s, o); })
+            ->Unit(benchmark::kMillisecond);
+        for (const RowPeer& peer : kRowPeers)
+        {
+            const int method = peer.method;
+            benchmark::RegisterBenchmark(rowName(peer.name, o).c_str(), [o, method](
+                                                                            benchmark::State& s) {
+                ransacRowPeer(s, o, method);
+            })->Unit(benchmark::kMillisecond);
+        }
+    }
+}
+
+// ours / peer for every row that ran, from the median CPU times.
+void printRowRatios(const resection_perf::RatioReporter& reporter)
+{
+    for (int o : kRowOutliers)
+        for (const RowPeer& peer : kRowPeers)
+        {
+            const double a = reporter.nanoseconds(rowName("BM_Ransac_FindRelativeOrientation", o));
+            const double b = reporter.nanoseconds(rowName(peer.name, o));
+            if (a > 0.0 && b > 0.0)
+                std::printf(
+                    "ratio relative RANSAC %d pts %d%%: findRelativeOrientation / %s "
+                    "%8.4f  (%s / %s)\n",
+                    kRowPoints, o, peer.name + 17, a / b, resection_perf::formatTime(a).c_str(),
+                    resection_perf::formatTime(b).c_str());
+        }
+}
+
 #define RELATIVE_SIZES Arg(8)->Arg(12)->Arg(50)->Arg(200)
 BENCHMARK(BM_Core_LinearStep)->RELATIVE_SIZES->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Core_LinearStepLiteral)->RELATIVE_SIZES->Unit(benchmark::kMicrosecond);
@@ -275,6 +475,11 @@ BENCHMARK(BM_Ransac_OpenCV_EssentialUsac)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv)
 {
     // Generate every instance and adapter before timing.
-    return resection_perf::runMain(argc, argv, "perf_relative_orientation",
-                                   [] { (void)problems(8); });
+    return resection_perf::runMain(
+        argc, argv, "perf_relative_orientation",
+        [] {
+            (void)problems(8);
+            registerRansacRows();
+        },
+        printRowRatios);
 }

@@ -6,7 +6,8 @@
 // (a) every distinct sample drawn, (b) degenerate data, (c) the minimum support) and their stop
 // reasons, on the toy and through both front ends (solvePnPRansac, findRelativeOrientation) with
 // maxIterations = INT_MAX on the inputs that used to hang, each under a 10 s guard so that a
-// regression fails instead of hanging; and both front ends on four threads at once.
+// regression fails instead of hanging; and both front ends on four threads at once. The SPRT
+// (issue 14): its error rates against Wald's bound, and the bounds with its acceptance 1 - 1/A.
 // Under AddressSanitizer Eigen replaces malloc by its own aligned allocation; the test executable
 // links OpenGV, built without it, so every file of it that includes Eigen makes the same choice
 // (see test_p3p_random.cpp). Before the first Eigen include.
@@ -199,12 +200,14 @@ struct ToyRun
     core::RansacStats stats;
 };
 
-ToyRun runToy(const ToyEstimator& est, int maxIterations, double confidence = 0.999)
+ToyRun runToy(const ToyEstimator& est, int maxIterations, double confidence = 0.999,
+              bool sprt = true)
 {
     core::RansacOptions opt;
     opt.threshold = 0.5;
     opt.confidence = confidence;
     opt.maxIterations = maxIterations;
+    opt.sprt = sprt;
     opt.localOptimization = false;
     opt.refine = false;
     ToyRun r;
@@ -235,6 +238,16 @@ TEST(RansacTermination, BoundsOfTheLoop)
             }
             // It is the requiredSamples() of s inliers: one outlier-free sample among C(n, s).
             EXPECT_NEAR(k, core::requiredSamples(0.999, s, n, s), 1e-9 * k);
+            // With the SPRT's acceptance a, the probability of a draw that finds a given sample
+            // is a / C(n, s): ln(1 / (1 - p)) C(n, s) / a, within ln(1 / (1 - p)) / a below.
+            const double a = 1.0 - 1.0 / core::kSprtThreshold;
+            const double ka = core::exhaustiveSamples(0.999, n, s, a);
+            if (std::round(distinct) > 1.0)
+            {
+                EXPECT_LE(ka, std::ceil(distinct * ln / a) * (1 + 1e-12)) << n << " choose " << s;
+                EXPECT_GE(ka, (distinct * ln - ln) / a) << n << " choose " << s;
+            }
+            EXPECT_NEAR(ka, core::requiredSamples(0.999, s, n, s, a), 1e-9 * ka);
         }
     // (b): 690,773 degenerate samples in a row at p = 0.999 (a share of non-degenerate samples of
     // 1e-5 would leave such a run with probability 0.001).
@@ -255,10 +268,13 @@ TEST(RansacTermination, StoppingSupportIsTheSmallestSelfConsistentSupport)
                 est.chance = chance;
                 core::RansacOptions opt;
                 opt.maxIterations = INT_MAX;
-                const double cap = std::min<double>(INT_MAX, core::exhaustiveSamples(0.999, n, s));
+                const double a = core::sprtAcceptance(opt);
+                EXPECT_EQ(a, 1.0 - 1.0 / core::kSprtThreshold);  // the SPRT is on by default
+                const double cap =
+                    std::min<double>(INT_MAX, core::exhaustiveSamples(0.999, n, s, a));
                 const auto support = [&](int m) {
                     const double draws =
-                        std::min(cap, core::requiredSamples(0.999, std::min(m, n), n, s));
+                        std::min(cap, core::requiredSamples(0.999, std::min(m, n), n, s, a));
                     return est.minimumSupport(0.0, ToyEstimator::kMaxModels * draws);
                 };
                 const int m = core::stoppingSupport(est, opt, cap);
@@ -284,7 +300,8 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         const ToyRun r = runToy(est, INT_MAX);
         EXPECT_TRUE(r.ok);
         EXPECT_EQ(r.stats.stopReason, StopReason::Confidence);
-        EXPECT_LE(r.stats.iterations, core::requiredSamples(0.999, 15, 30, 8));
+        EXPECT_LE(r.stats.iterations,
+                  core::requiredSamples(0.999, 15, 30, 8, 1.0 - 1.0 / core::kSprtThreshold));
     }
     // maxIterations: no model, a small cap.
     {
@@ -293,13 +310,17 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         EXPECT_EQ(r.stats.stopReason, StopReason::MaxIterations);
         EXPECT_EQ(r.stats.iterations, 1000);
     }
-    // (a) all samples: 12 points, samples of 4, no model; C(12, 4) = 495 -> 3,416 draws at 0.999.
+    // (a) all samples: 12 points, samples of 4, no model; C(12, 4) = 495 -> 3,416 draws at 0.999
+    // without the SPRT, 3,420 with it (acceptance 1 - 1/A of an outlier-free sample's model).
+    for (bool sprt : {false, true})
     {
-        const ToyRun r = runToy(outlierToy(12, 4), INT_MAX);
+        const ToyRun r = runToy(outlierToy(12, 4), INT_MAX, 0.999, sprt);
         EXPECT_FALSE(r.ok);
         EXPECT_EQ(r.stats.stopReason, StopReason::AllSamples);
-        EXPECT_EQ(r.stats.iterations, core::exhaustiveSamples(0.999, 12, 4));
-        EXPECT_EQ(r.stats.iterations, 3416);
+        EXPECT_EQ(
+            r.stats.iterations,
+            core::exhaustiveSamples(0.999, 12, 4, sprt ? 1.0 - 1.0 / core::kSprtThreshold : 1.0));
+        EXPECT_EQ(r.stats.iterations, sprt ? 3420 : 3416);
     }
     // (c) no support: a minimum support of 6 out of 30 (samples of 4), never reached.
     {
@@ -309,7 +330,8 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         EXPECT_FALSE(r.ok);
         EXPECT_EQ(r.stats.stopReason, StopReason::NoSupport);
         EXPECT_EQ(r.stats.minimumSupport, 6);
-        EXPECT_EQ(r.stats.iterations, core::requiredSamples(0.999, 6, 30, 4));
+        EXPECT_EQ(r.stats.iterations,
+                  core::requiredSamples(0.999, 6, 30, 4, 1.0 - 1.0 / core::kSprtThreshold));
     }
     // A support beyond n: nothing solved; the first non-degenerate sample ends the loop.
     {
@@ -323,7 +345,8 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         est.allDegenerate = true;
         const ToyRun d = runToy(est, INT_MAX);
         EXPECT_EQ(d.stats.stopReason, StopReason::Degenerate);
-        EXPECT_EQ(d.stats.iterations, core::exhaustiveSamples(0.999, 30, 4));
+        EXPECT_EQ(d.stats.iterations,
+                  core::exhaustiveSamples(0.999, 30, 4, 1.0 - 1.0 / core::kSprtThreshold));
     }
     // (b) degenerate data, small n: every sample degenerate, stopped by (a) and reported as such.
     {
@@ -332,7 +355,8 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         const ToyRun r = runToy(est, INT_MAX);
         EXPECT_FALSE(r.ok);
         EXPECT_EQ(r.stats.stopReason, StopReason::Degenerate);
-        EXPECT_EQ(r.stats.iterations, core::exhaustiveSamples(0.999, 20, 4));
+        EXPECT_EQ(r.stats.iterations,
+                  core::exhaustiveSamples(0.999, 20, 4, 1.0 - 1.0 / core::kSprtThreshold));
         EXPECT_EQ(r.stats.degenerateSamples, r.stats.iterations);
     }
     // (b) degenerate data, large n: C(1000, 4) is out of reach; the run of degenerate samples ends it.
@@ -344,6 +368,106 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
         EXPECT_EQ(r.stats.stopReason, StopReason::Degenerate);
         EXPECT_EQ(r.stats.iterations, core::degenerateRun(0.999));
         EXPECT_EQ(r.stats.degenerateSamples, r.stats.iterations);
+    }
+}
+
+// =================================================================================================
+// The SPRT (issue 14): Wald's error bound, the cost of a rejection, and the same answer on the toy
+// =================================================================================================
+
+// A toy of n points, `inliers` of them (at seeded random positions) with the value 0.
+ToyEstimator shuffledToy(int n, int inliers, int s, std::uint64_t seed)
+{
+    ToyEstimator est;
+    est.s = s;
+    for (int i = 0; i < n; ++i)
+        est.x.push_back(i < inliers ? 0.0 : i + 1.0);
+    resection_test::Rng rng(seed);
+    for (int i = n - 1; i > 0; --i)
+        std::swap(est.x[static_cast<size_t>(i)],
+                  est.x[static_cast<size_t>(rng.bits() % static_cast<std::uint64_t>(i + 1))]);
+    return est;
+}
+
+TEST(RansacSprt, GoodModelsAreRejectedWithinWaldsBoundAndBadOnesQuickly)
+{
+    // 2,000 points, 30 % of them consistent with the good model (value 0); a bad model (an
+    // outlier's value) is consistent with one point. The test at epsilon = 0.3 and its prior delta
+    // = 0.01 rejects the good model with probability at most 1/A (Wald), over random orders.
+    const int n = 2000;
+    const ToyEstimator est = shuffledToy(n, 600, 4, 5);
+    ToyEstimator::Model good, bad;
+    bad.value = est.x[static_cast<size_t>(
+        std::find_if(est.x.begin(), est.x.end(), [](double v) { return v > 0.0; }) -
+        est.x.begin())];
+    int trials = 0, goodRejected = 0, badRejected = 0;
+    long long badPoints = 0;
+    for (std::uint64_t seed = 0; seed < 10; ++seed)
+    {
+        core::RansacOptions opt;
+        opt.seed = seed;
+        core::SprtState state(opt, n, 4);
+        state.test.setEpsilon(0.3);
+        ASSERT_TRUE(state.test.active);
+        ASSERT_NEAR(state.test.delta, 0.01, 1e-15);
+        for (int start = 0; start < n; ++start, ++trials)
+        {
+            const core::SprtScore g = core::scoreModelSprt(est, good, 0.25, true, HUGE_VAL,
+                                                           state.order.data(), start, state.test);
+            goodRejected += g.rejected;
+            if (!g.rejected)
+            {
+                EXPECT_EQ(g.inliers, 600);
+                EXPECT_EQ(g.cost, 1400 * 0.25);
+            }
+            const core::SprtScore b = core::scoreModelSprt(est, bad, 0.25, true, HUGE_VAL,
+                                                           state.order.data(), start, state.test);
+            badRejected += b.rejected;
+            badPoints += b.evaluated;
+        }
+    }
+    const double alpha = 1.0 / core::kSprtThreshold;
+    const double rate = static_cast<double>(goodRejected) / trials;
+    std::cout << "[ stats    ] SPRT at epsilon 0.3, delta 0.01: good model rejected in "
+              << goodRejected << " of " << trials << " orders (Wald's bound " << alpha
+              << "), bad model rejected in " << badRejected << " after "
+              << static_cast<double>(badPoints) / trials << " points on average" << std::endl;
+    EXPECT_LE(rate, alpha + 4.0 * std::sqrt(alpha / trials));
+    EXPECT_EQ(badRejected, trials);
+    // log(A) / log(0.99 / 0.7) = 20 points: each one outside the threshold.
+    EXPECT_LE(static_cast<double>(badPoints) / trials, 21.0);
+}
+
+TEST(RansacSprt, TheLoopFindsTheSameModelWithAndWithoutTheSprt)
+{
+    // 1,000 points, 30 % inliers, samples of 4: the same draws (the SPRT has its own stream), the
+    // same model, the rest rejected early; the bound with the acceptance draws a few more.
+    for (std::uint64_t seed : {1u, 2u, 3u})
+    {
+        const ToyEstimator est = shuffledToy(1000, 300, 4, seed);
+        core::RansacStats with, without;
+        for (bool sprt : {true, false})
+        {
+            core::RansacOptions opt;
+            opt.threshold = 0.5;
+            opt.maxIterations = 100000;
+            opt.seed = seed;
+            opt.localOptimization = false;
+            opt.refine = false;
+            opt.sprt = sprt;
+            ToyEstimator::Model best;
+            std::vector<int> inliers;
+            core::RansacStats& stats = sprt ? with : without;
+            ASSERT_TRUE(core::ransac(est, opt, best, inliers, stats));
+            EXPECT_EQ(best.value, 0.0);
+            EXPECT_EQ(inliers.size(), 300u);
+            EXPECT_EQ(stats.stopReason, core::StopReason::Confidence);
+        }
+        EXPECT_EQ(without.modelsRejected, 0);
+        EXPECT_GE(with.iterations, without.iterations);
+        EXPECT_LE(with.iterations, without.iterations + 5);
+        // Every model of a sample with an outlier is bad; nearly all are rejected by the test.
+        EXPECT_GT(with.modelsRejected, 0.8 * with.modelsScored);
     }
 }
 
@@ -469,8 +593,10 @@ TEST(RansacHangs, PnPOnIdenticalPointsStopsAsDegenerate)
     EXPECT_FALSE(c.report.success);
     EXPECT_EQ(c.report.stopReason, rs::RANSAC_STOP_DEGENERATE);
     EXPECT_EQ(c.report.degenerateSamples, c.report.iterations);
-    // Bound (a): every distinct sample of 4 drawn (33,465 draws for C(20, 4) = 4845).
-    EXPECT_LE(c.report.iterations, std::ceil(core::exhaustiveSamples(0.999, 20, 4)));
+    // Bound (a): every distinct sample of 3 drawn (7,880 draws for C(20, 3) = 1140, with the
+    // SPRT's acceptance).
+    EXPECT_LE(c.report.iterations,
+              std::ceil(core::exhaustiveSamples(0.999, 20, 3, 1.0 - 1.0 / core::kSprtThreshold)));
     // Identical object points with distinct pixels, and collinear object points, at 20 and at 1000
     // points (C(1000, 4) = 4e10 distinct samples: the degenerate run ends it, not (a)).
     resection_test::Rng rng(11);

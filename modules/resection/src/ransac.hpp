@@ -1,9 +1,11 @@
 // This file is part of the resection module (OpenCV-contrib style).
-// A generic RANSAC engine (Fischler & Bolles 1981) with MSAC scoring and local optimisation.
-// The loop knows nothing of geometry: the model fitting is a plug-in (the Estimator below), so
-// the P3P pose and the eight-point relative orientation run in the same loop. It draws its samples
-// from a fully specified generator (random.hpp) and stops by the bounds (a)-(c) of ransac() when
-// no further draw can help: every input terminates and says why (RansacStats::stopReason).
+// A generic RANSAC engine (Fischler & Bolles 1981) with MSAC scoring, Wald's sequential
+// probability ratio test (SPRT; Matas & Chum 2005, Chum & Matas 2008) for the early rejection of
+// bad models, and local optimisation. The loop knows nothing of geometry: the model fitting is a
+// plug-in (the Estimator below), so the P3P pose and the eight-point relative orientation run in
+// the same loop. It draws its samples from a fully specified generator (random.hpp) and stops by
+// the bounds (a)-(c) of ransac() when no further draw can help: every input terminates and says
+// why (RansacStats::stopReason).
 #ifndef OPENCV_RESECTION_RANSAC_HPP
 #define OPENCV_RESECTION_RANSAC_HPP
 
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "random.hpp"
@@ -28,6 +31,9 @@ struct RansacOptions
     bool msac = true;           //!< truncated quadratic cost; false: count inliers
     bool localOptimization = true;
     bool refine = true;
+    //! SPRT early rejection while scoring (sprtAcceptance(), SprtTest); false: every model is
+    //! scored on all points in index order (the bounds then use acceptance 1).
+    bool sprt = true;
 };
 
 //! Why the loop stopped (the public RansacStopReason, without the OpenCV headers).
@@ -46,7 +52,8 @@ struct RansacStats
 {
     int iterations = 0;
     int degenerateSamples = 0;
-    int modelsScored = 0;
+    int modelsScored = 0;    //!< models evaluated (on all points, or until the SPRT rejected them)
+    int modelsRejected = 0;  //!< of those, rejected by the SPRT before their last point
     int localOptimizations = 0;
     int minimumSupport = 0;  //!< the stopping support m* (stoppingSupport())
     StopReason stopReason = StopReason::None;
@@ -60,26 +67,51 @@ struct RansacStats
  *   bool degenerate(const int* sample) const;             reject before solving
  *   int solveMinimal(const int* sample, Model* out) const; 0..kMaxModels models
  *   bool acceptModel(const Model& m, const int* sample, double threshold2) const;
- *                                            a cheap pre-test before scoring (e.g. a 4th point)
+ *                                            a cheap pre-test before scoring. It must not reject
+ *                                            the model of an outlier-free sample (the bounds
+ *                                            assume it is scored): a test on further points
+ *                                            that may be outliers (a T(d,d) test) belongs
+ *                                            in solveMinimal, where it can order or select
+ *                                            among the solutions without vetoing all of them
  *   double squaredResidual(const Model& m, int i) const;
+ *                                            any point, in any order (the SPRT visits the
+ *                                            points in a seeded random order)
  *   bool refine(const std::vector<int>& inliers, Model& m) const;  nonlinear LS from m
  *   int minimumSupport(double threshold, double models) const;
  *                                            the least inlier count (>= sampleSize()) that chance
  *                                            does not explain when `models` models are scored
  */
 
-/** The number of samples after which an outlier-free one has been drawn with the given
-confidence: k = log(1 - p) / log(1 - P), rounded up, at least 1, where P is the probability that a
-sample of s distinct correspondences out of n, of which `inliers` are inliers, holds inliers only:
+/** The SPRT's decision threshold A (SprtTest): a model is rejected once the likelihood ratio of
+"bad model" to "good model" over its points so far exceeds A. By Wald's bound a good model (one
+whose points are inliers with probability epsilon) is then rejected with probability at most 1/A
+(Chum & Matas 2008). Their optimal A for a P3P (a solve costs ~200 residuals) is ~10^2..10^3; a
+larger A costs only log(A) / (drift per point) more points per rejected model (~100 at 10 %
+inliers), while the bounds below lose the factor 1 - 1/A: A = 1000. */
+constexpr double kSprtThreshold = 1000.0;
+
+/** The probability that the model of an outlier-free sample survives the scoring: 1 - 1/A with
+the SPRT (opt.sprt), 1 without. Every bound below multiplies the probability of drawing an
+outlier-free sample by it: k = log(1 - p) / log(1 - P (1 - 1/A)) (Chum & Matas 2008). */
+inline double sprtAcceptance(const RansacOptions& opt)
+{
+    return opt.sprt ? 1.0 - 1.0 / kSprtThreshold : 1.0;
+}
+
+/** The number of samples after which an outlier-free one has been drawn, and its model accepted,
+with the given confidence: k = log(1 - p) / log(1 - a P), rounded up, at least 1, where a is the
+acceptance (sprtAcceptance(); 1 by default) and P the probability that a sample of s distinct
+correspondences out of n, of which `inliers` are inliers, holds inliers only:
 P = prod_{j<s} (inliers - j) / (n - j) (drawing without replacement, as the engine does). +inf when
 P = 0 (fewer inliers than s). The textbook w^s (w = inliers / n) overstates P for small n and
 large s — for s = 8, n = 100, w = 0.4 it is 1.6 times P — and stops the loop that much too early.
 */
-inline double requiredSamples(double confidence, int inliers, int n, int sampleSize)
+inline double requiredSamples(double confidence, int inliers, int n, int sampleSize,
+                              double acceptance = 1.0)
 {
     if (inliers < sampleSize || n < sampleSize)
         return std::numeric_limits<double>::infinity();
-    double allInliers = 1.0;
+    double allInliers = acceptance;
     for (int j = 0; j < sampleSize; ++j)
         allInliers *= static_cast<double>(inliers - j) / static_cast<double>(n - j);
     if (allInliers <= 0.0)
@@ -90,18 +122,20 @@ inline double requiredSamples(double confidence, int inliers, int n, int sampleS
 }
 
 //! requiredSamples() as an int, at most cap.
-inline int requiredIterations(double confidence, int inliers, int n, int sampleSize, int cap)
+inline int requiredIterations(double confidence, int inliers, int n, int sampleSize, int cap,
+                              double acceptance = 1.0)
 {
-    const double k = requiredSamples(confidence, inliers, n, sampleSize);
+    const double k = requiredSamples(confidence, inliers, n, sampleSize, acceptance);
     return k >= cap ? cap : static_cast<int>(k);
 }
 
-/** Cap (a), "every distinct sample drawn": k = log(1 - p) / log(1 - 1 / C(n, s)) (at most
-ceil(C(n, s) ln(1 / (1 - p)))). After k uniform draws from the C(n, s) distinct samples each one of
-them, in particular any outlier-free one, has been drawn with probability p: more draws cannot find
-a model that these have not. It equals requiredSamples() for s inliers, the bound (c) below for a
-minimum support of s. */
-inline double exhaustiveSamples(double confidence, int n, int sampleSize)
+/** Cap (a), "every distinct sample drawn": k = log(1 - p) / log(1 - a / C(n, s)) (at most
+ceil(C(n, s) ln(1 / (1 - p)) / a)), a the acceptance (sprtAcceptance(), 1 by default). After k
+uniform draws from the C(n, s) distinct samples each one of them, in particular any outlier-free
+one, has been drawn (and its model accepted) with probability p: more draws cannot find a model
+that these have not. It equals requiredSamples() for s inliers, the bound (c) below for a minimum
+support of s. */
+inline double exhaustiveSamples(double confidence, int n, int sampleSize, double acceptance = 1.0)
 {
     if (n < sampleSize)
         return 0.0;
@@ -110,7 +144,8 @@ inline double exhaustiveSamples(double confidence, int n, int sampleSize)
         distinct *= static_cast<double>(n - j) / static_cast<double>(j + 1);
     if (!(distinct > 1.0))
         return 1.0;
-    return std::max(1.0, std::ceil(std::log(1.0 - confidence) / std::log1p(-1.0 / distinct)));
+    return std::max(1.0,
+                    std::ceil(std::log(1.0 - confidence) / std::log1p(-acceptance / distinct)));
 }
 
 /** Share of non-degenerate samples below which the data count as degenerate (bound (b)).
@@ -164,7 +199,8 @@ int stoppingSupport(const Estimator& est, const RansacOptions& opt, double cap)
 {
     const int n = est.pointCount(), s = est.sampleSize();
     const auto support = [&](int m) {
-        const double draws = std::min(cap, requiredSamples(opt.confidence, std::min(m, n), n, s));
+        const double draws = std::min(
+            cap, requiredSamples(opt.confidence, std::min(m, n), n, s, sprtAcceptance(opt)));
         return est.minimumSupport(opt.threshold, Estimator::kMaxModels * draws);
     };
     int lo = s, hi = std::max(s, support(s));  // support(hi) <= support(s) <= hi
@@ -228,6 +264,107 @@ double scoreModel(const Estimator& est, const typename Estimator::Model& m, doub
     return cost;
 }
 
+/** Wald's sequential probability ratio test of "the model is bad" (each point consistent with
+probability delta) against "the model is good" (probability epsilon > delta), point by point in a
+random order (Matas & Chum 2005; Chum & Matas 2008): the log likelihood ratio grows by
+log((1 - delta) / (1 - epsilon)) for a point outside the threshold and by log(delta / epsilon) for
+one within; the model is rejected when it exceeds log(A), A = kSprtThreshold. Both shares are
+estimated as the loop runs:
+ - epsilon: the inlier share of the best model once it has the stopping support m* (a lower bound
+   of the share of the model sought); before that, the least share the loop can find with its
+   confidence within maxIterations draws, w0 = (1 - (1 - p)^(1/maxIterations))^(1/s) (a model with
+   fewer inliers is beyond the cap anyway). A lower epsilon only makes rejection rarer;
+ - delta: the share of consistent points among the points evaluated of the rejected models, from
+   a prior of 0.01 with the weight of 100 points.
+The test is off (every point scored) while epsilon <= 2 delta: it would reject nothing useful. */
+struct SprtTest
+{
+    double epsilon = 0.0, delta = 0.01;
+    double consistentSeen = 1.0, pointsSeen = 100.0;  // delta's running estimate (prior 0.01)
+    double stepIn = 0.0, stepOut = 0.0, logA = std::log(kSprtThreshold);
+    bool active = false;
+
+    void setEpsilon(double e)
+    {
+        epsilon = e;
+        update();
+    }
+    //! A rejected model's evaluated points and how many of them were consistent.
+    void addRejected(int consistent, int points)
+    {
+        consistentSeen += consistent;
+        pointsSeen += points;
+        delta = consistentSeen / pointsSeen;
+        update();
+    }
+
+private:
+    void update()
+    {
+        active = epsilon > 2.0 * delta && epsilon < 1.0;
+        if (!active)
+            return;
+        stepIn = std::log(delta / epsilon);
+        stepOut = std::log((1.0 - delta) / (1.0 - epsilon));
+    }
+};
+
+//! The least inlier share the loop can find with confidence p in maxIterations draws of s.
+inline double reachableShare(const RansacOptions& opt, int sampleSize)
+{
+    const double P = -std::expm1(std::log1p(-opt.confidence) / opt.maxIterations);
+    return std::pow(P, 1.0 / sampleSize);
+}
+
+//! What scoreModelSprt() found.
+struct SprtScore
+{
+    double cost = std::numeric_limits<double>::infinity();  //!< +inf when stopped or rejected
+    int inliers = -1;                                       //!< -1 when stopped or rejected
+    bool rejected = false;  //!< by the SPRT (then consistent/evaluated feed delta)
+    int consistent = 0, evaluated = 0;
+};
+
+/** scoreModel() with the SPRT: the points in the order order[start], order[start + 1], ...
+(cyclically), stopped once the cost exceeds `bound` or the test rejects the model. */
+template <class Estimator>
+SprtScore scoreModelSprt(const Estimator& est, const typename Estimator::Model& m,
+                         double threshold2, bool msac, double bound, const int* order, int start,
+                         const SprtTest& test)
+{
+    const int n = est.pointCount();
+    SprtScore out;
+    double cost = 0.0, lambda = 0.0;
+    int inliers = 0;
+    for (int k = 0, j = start; k < n; ++k, j = j + 1 == n ? 0 : j + 1)
+    {
+        const double r2 = est.squaredResidual(m, order[j]);
+        if (r2 <= threshold2)
+        {
+            ++inliers;
+            cost += msac ? r2 : 0.0;
+            lambda += test.stepIn;
+        }
+        else
+        {
+            cost += msac ? threshold2 : 1.0;
+            lambda += test.stepOut;
+        }
+        if (cost > bound)
+            return out;
+        if (test.active && lambda > test.logA)
+        {
+            out.rejected = true;
+            out.consistent = inliers;
+            out.evaluated = k + 1;
+            return out;
+        }
+    }
+    out.cost = cost;
+    out.inliers = inliers;
+    return out;
+}
+
 template <class Estimator>
 void collectInliers(const Estimator& est, const typename Estimator::Model& m, double threshold2,
                     std::vector<int>& inliers)
@@ -276,13 +413,59 @@ struct BestModel
     int inliers = 0;
 };
 
+/** The SPRT's state of one run: the test, a random order of the points (a seeded Fisher-Yates
+shuffle) and the generator of where each model's evaluation starts in it, so that the points of
+every evaluation come in a random order. Its own stream (from the seed): the samples drawn are
+those of a run without the SPRT. */
+struct SprtState
+{
+    SprtTest test;
+    std::vector<int> order;
+    SplitMix64 rng;
+
+    SprtState(const RansacOptions& opt, int n, int sampleSize)
+        : order(static_cast<size_t>(n)), rng(SplitMix64(opt.seed ^ 0x5350525457414C44ull).next())
+    {
+        for (int i = 0; i < n; ++i)
+            order[static_cast<size_t>(i)] = i;
+        for (int i = n - 1; i > 0; --i)
+            std::swap(order[static_cast<size_t>(i)],
+                      order[rng.uniform(static_cast<std::uint32_t>(i + 1))]);
+        test.setEpsilon(reachableShare(opt, sampleSize));
+    }
+};
+
+/** One model's cost (+inf when scoring stopped at `bound` or the SPRT rejected it) and inlier
+count (-1 then); counts it in stats.modelsScored (and modelsRejected). */
+template <class Estimator>
+double evaluateModel(const Estimator& est, const RansacOptions& opt,
+                     const typename Estimator::Model& m, double bound, SprtState* sprt,
+                     RansacStats& stats, int* inliers)
+{
+    const double t2 = opt.threshold * opt.threshold;
+    ++stats.modelsScored;
+    if (!sprt)
+        return scoreModel(est, m, t2, opt.msac, bound, inliers);
+    const int n = est.pointCount();
+    const int start = static_cast<int>(sprt->rng.uniform(static_cast<std::uint32_t>(n)));
+    const SprtScore r =
+        scoreModelSprt(est, m, t2, opt.msac, bound, sprt->order.data(), start, sprt->test);
+    if (r.rejected)
+    {
+        ++stats.modelsRejected;
+        sprt->test.addRejected(r.consistent, r.evaluated);
+    }
+    *inliers = r.inliers;
+    return r.cost;
+}
+
 /** Scores the models of one sample and keeps the best; a new best lowers the limit to its
-Fischler-Bolles bound once it has the stopping support. */
+Fischler-Bolles bound once it has the stopping support, and becomes the SPRT's epsilon. */
 template <class Estimator>
 void scoreSample(const Estimator& est, const RansacOptions& opt, const int* sample,
                  const typename Estimator::Model* models, int count,
                  BestModel<typename Estimator::Model>& best, StopLimit& limit, RansacStats& stats,
-                 std::vector<int>& scratch)
+                 std::vector<int>& scratch, SprtState* sprt)
 {
     using Model = typename Estimator::Model;
     const int n = est.pointCount(), s = est.sampleSize();
@@ -291,9 +474,8 @@ void scoreSample(const Estimator& est, const RansacOptions& opt, const int* samp
     {
         if (!est.acceptModel(models[k], sample, t2))
             continue;
-        ++stats.modelsScored;
         int inliers = 0;
-        double cost = scoreModel(est, models[k], t2, opt.msac, best.cost, &inliers);
+        double cost = evaluateModel(est, opt, models[k], best.cost, sprt, stats, &inliers);
         if (!(cost < best.cost) || inliers < s)
             continue;
         Model m = models[k];
@@ -306,9 +488,12 @@ void scoreSample(const Estimator& est, const RansacOptions& opt, const int* samp
         best.model = m;
         best.cost = cost;
         best.inliers = inliers;
-        if (inliers >= stats.minimumSupport)
-            limit.tighten(requiredSamples(opt.confidence, inliers, n, s), StopReason::Confidence,
-                          true);
+        if (inliers < stats.minimumSupport)
+            continue;
+        limit.tighten(requiredSamples(opt.confidence, inliers, n, s, sprtAcceptance(opt)),
+                      StopReason::Confidence, true);
+        if (sprt)
+            sprt->test.setEpsilon(static_cast<double>(inliers) / n);
     }
 }
 
@@ -322,10 +507,11 @@ StopLimit initialLimit(const Estimator& est, const RansacOptions& opt, RansacSta
 {
     const int n = est.pointCount(), s = est.sampleSize();
     StopLimit limit{static_cast<double>(opt.maxIterations), StopReason::MaxIterations};
-    limit.tighten(exhaustiveSamples(opt.confidence, n, s), StopReason::AllSamples, true);
+    const double a = sprtAcceptance(opt);
+    limit.tighten(exhaustiveSamples(opt.confidence, n, s, a), StopReason::AllSamples, true);
     stats.minimumSupport = stoppingSupport(est, opt, limit.draws);
     if (stats.minimumSupport > s && stats.minimumSupport <= n)  // at m* = s, (c) is (a)
-        limit.tighten(requiredSamples(opt.confidence, stats.minimumSupport, n, s),
+        limit.tighten(requiredSamples(opt.confidence, stats.minimumSupport, n, s, a),
                       StopReason::NoSupport, false);
     return limit;
 }
@@ -336,8 +522,9 @@ ascending. Deterministic for a given seed, on every platform (random.hpp).
 
 The loop stops at the first of: opt.maxIterations draws; (a) exhaustiveSamples(); (c) the
 requiredSamples() for max(best model's inliers, m*) inliers, m* = stoppingSupport(); (b)
-degenerateRun() degenerate samples in a row. stats.stopReason says which; a stop by (a) or (c)
-after degenerate samples only is reported as StopReason::Degenerate. */
+degenerateRun() degenerate samples in a row; (a) and (c) with the SPRT's acceptance
+(sprtAcceptance()). stats.stopReason says which; a stop by (a) or (c) after degenerate samples only
+is reported as StopReason::Degenerate. */
 template <class Estimator>
 bool ransac(const Estimator& est, const RansacOptions& opt, typename Estimator::Model& model,
             std::vector<int>& inliers, RansacStats& stats)
@@ -360,6 +547,9 @@ bool ransac(const Estimator& est, const RansacOptions& opt, typename Estimator::
     std::vector<int> sample(s), scratch;
     typename Estimator::Model models[Estimator::kMaxModels];
     const bool unreachable = stats.minimumSupport > n;
+    std::unique_ptr<SprtState> sprt;
+    if (opt.sprt && !unreachable)
+        sprt = std::make_unique<SprtState>(opt, n, s);
     while (stats.iterations < limit.draws)
     {
         ++stats.iterations;
@@ -374,11 +564,13 @@ bool ransac(const Estimator& est, const RansacOptions& opt, typename Estimator::
         inARow = 0.0;
         if (unreachable)
         {
-            limit = StopLimit{static_cast<double>(stats.iterations), StopReason::SupportUnreachable};
+            limit =
+                StopLimit{static_cast<double>(stats.iterations), StopReason::SupportUnreachable};
             break;
         }
         const int count = est.solveMinimal(sample.data(), models);
-        scoreSample(est, opt, sample.data(), models, count, best, limit, stats, scratch);
+        scoreSample(est, opt, sample.data(), models, count, best, limit, stats, scratch,
+                    sprt.get());
     }
     stats.stopReason = limit.reason;
     if (stats.iterations > 0 && stats.degenerateSamples == stats.iterations &&

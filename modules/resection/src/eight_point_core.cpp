@@ -141,6 +141,52 @@ RelativeAngles anglesFromPose(const RelativePose& pose)
 
 // ---- linear step (eqs. 3, 6-9) -------------------------------------------------------------------
 
+namespace {
+
+// Hartley normalisation of one image: x' = s (x - mu), centroid 0, mean distance sqrt(2).
+struct Normalisation
+{
+    Eigen::Vector2d mu = Eigen::Vector2d::Zero();
+    double s = 1.0;
+    //! T of u' = T u on the rays u = (x, y, -1).
+    Eigen::Matrix3d matrix() const
+    {
+        Eigen::Matrix3d T;
+        T << s, 0, s * mu.x(), 0, s, s * mu.y(), 0, 0, 1;
+        return T;
+    }
+};
+
+Normalisation hartleyOf(const Eigen::Vector2d* x, const int* idx, int count)
+{
+    Normalisation n;
+    for (int k = 0; k < count; ++k)
+        n.mu += x[at(idx, k)];
+    n.mu /= count;
+    double d = 0.0;
+    for (int k = 0; k < count; ++k)
+        d += (x[at(idx, k)] - n.mu).norm();
+    n.s = d > 0.0 ? std::sqrt(2.0) * count / d : 1.0;
+    return n;
+}
+
+// The row of X of one correspondence, eq. 3 with c = 1:
+// (x1x2, x1y2, -x1, y1x2, y1y2, -y1, -x2, -y2, 1).
+inline void coplanarityRow(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double* r)
+{
+    r[0] = a.x() * b.x();
+    r[1] = a.x() * b.y();
+    r[2] = -a.x();
+    r[3] = a.y() * b.x();
+    r[4] = a.y() * b.y();
+    r[5] = -a.y();
+    r[6] = -b.x();
+    r[7] = -b.y();
+    r[8] = 1.0;
+}
+
+}  // namespace
+
 bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx, int count,
                  const LinearOptions& options, LinearSolution& out)
 {
@@ -148,39 +194,13 @@ bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int
         return false;
     // Hartley normalisation: x' = s (x - mu) per image, i.e. u' = T u on the rays u = (x, y, -1)
     // with T = [[s, 0, s mu_x], [0, s, s mu_y], [0, 0, 1]] (the third coordinate is -1).
-    Eigen::Vector2d mu1 = Eigen::Vector2d::Zero(), mu2 = Eigen::Vector2d::Zero();
-    double s1 = 1.0, s2 = 1.0;
-    if (options.hartley)
-    {
-        for (int k = 0; k < count; ++k)
-        {
-            mu1 += x1[at(idx, k)];
-            mu2 += x2[at(idx, k)];
-        }
-        mu1 /= count;
-        mu2 /= count;
-        double d1 = 0.0, d2 = 0.0;
-        for (int k = 0; k < count; ++k)
-        {
-            d1 += (x1[at(idx, k)] - mu1).norm();
-            d2 += (x2[at(idx, k)] - mu2).norm();
-        }
-        s1 = d1 > 0.0 ? std::sqrt(2.0) * count / d1 : 1.0;
-        s2 = d2 > 0.0 ? std::sqrt(2.0) * count / d2 : 1.0;
-    }
-    // One row of X per correspondence (eq. 3 with c = 1):
-    // (x1x2, x1y2, -x1, y1x2, y1y2, -y1, -x2, -y2, 1).
+    const Normalisation n1 = options.hartley ? hartleyOf(x1, idx, count) : Normalisation();
+    const Normalisation n2 = options.hartley ? hartleyOf(x2, idx, count) : Normalisation();
+    const Eigen::Vector2d mu1 = n1.mu, mu2 = n2.mu;
+    const double s1 = n1.s, s2 = n2.s;
+    // One row of X per correspondence (eq. 3 with c = 1).
     auto fillRow = [&](int k, double* r) {
-        const Eigen::Vector2d a = s1 * (x1[at(idx, k)] - mu1), b = s2 * (x2[at(idx, k)] - mu2);
-        r[0] = a.x() * b.x();
-        r[1] = a.x() * b.y();
-        r[2] = -a.x();
-        r[3] = a.y() * b.x();
-        r[4] = a.y() * b.y();
-        r[5] = -a.y();
-        r[6] = -b.x();
-        r[7] = -b.y();
-        r[8] = 1.0;
+        coplanarityRow(s1 * (x1[at(idx, k)] - mu1), s2 * (x2[at(idx, k)] - mu2), r);
     };
 
     Eigen::Matrix<double, 9, 9> V;
@@ -303,6 +323,119 @@ bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int
         out.lambda[k] = lambda[order[k]];
     }
     return std::isfinite(out.lambda[8]);
+}
+
+namespace {
+
+// Whether the symmetric 8 x 8 matrix G (lower triangle read) is positive definite: an unpivoted
+// Cholesky factorisation that meets no non-positive pivot.
+bool positiveDefinite8(double G[8][8])
+{
+    for (int j = 0; j < 8; ++j)
+    {
+        double d = G[j][j];
+        for (int k = 0; k < j; ++k)
+            d -= G[j][k] * G[j][k];
+        if (!(d > 0.0))
+            return false;
+        const double l = std::sqrt(d);
+        G[j][j] = l;
+        for (int i = j + 1; i < 8; ++i)
+        {
+            double v = G[i][j];
+            for (int k = 0; k < j; ++k)
+                v -= G[i][k] * G[j][k];
+            G[i][j] = v / l;
+        }
+    }
+    return true;
+}
+
+// The unit null vector of the 8 x 9 matrix with rows X[k] (rank 8): Householder reflections
+// H_j = I - beta_j v_j v_j^T make H_7 ... H_0 X^T upper triangular, so X (H_0 ... H_7 e9) = 0.
+// false when a column is zero to working precision (rank below 8).
+bool nullVector8x9(double X[8][9], double out[9])
+{
+    double beta[8];
+    for (int j = 0; j < 8; ++j)
+    {
+        double* v = X[j];  // column j of X^T; its entries j..8 become v_j (v_j[j] = 1 implied)
+        double norm2 = 0.0;
+        for (int i = j; i < 9; ++i)
+            norm2 += v[i] * v[i];
+        const double norm = std::sqrt(norm2);
+        if (!(norm > 0.0))
+            return false;
+        const double alpha = v[j] > 0.0 ? -norm : norm;  // H x = alpha e_j, no cancellation
+        const double v0 = v[j] - alpha;
+        for (int i = j + 1; i < 9; ++i)
+            v[i] /= v0;
+        beta[j] = -v0 / alpha;
+        v[j] = alpha;
+        for (int c = j + 1; c < 8; ++c)  // apply H_j to the remaining columns
+        {
+            double* w = X[c];
+            double dot = w[j];
+            for (int i = j + 1; i < 9; ++i)
+                dot += v[i] * w[i];
+            dot *= beta[j];
+            w[j] -= dot;
+            for (int i = j + 1; i < 9; ++i)
+                w[i] -= dot * v[i];
+        }
+    }
+    for (int i = 0; i < 9; ++i)
+        out[i] = i == 8 ? 1.0 : 0.0;
+    for (int j = 7; j >= 0; --j)
+    {
+        const double* v = X[j];
+        double dot = out[j];
+        for (int i = j + 1; i < 9; ++i)
+            dot += v[i] * out[i];
+        dot *= beta[j];
+        out[j] -= dot;
+        for (int i = j + 1; i < 9; ++i)
+            out[i] -= dot * v[i];
+    }
+    return true;
+}
+
+}  // namespace
+
+int solveLinearMinimal(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx,
+                       bool hartley, double threshold, CoplanarityVector& a)
+{
+    // The other eigenvalues of eq. 9 in the caller's rays: X X^T holds the eight nonzero ones of
+    // X^T X (lambda = sigma^2 for a^T a = 2); all lie above Th when X X^T - Th I is positive
+    // definite. A row of X is u1 (x) u2 (eq. 3), so (X X^T)_ij = (u1i . u1j) (u2i . u2j).
+    double G[8][8];
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j <= i; ++j)
+        {
+            const Eigen::Vector2d &a1 = x1[at(idx, i)], &b1 = x1[at(idx, j)];
+            const Eigen::Vector2d &a2 = x2[at(idx, i)], &b2 = x2[at(idx, j)];
+            G[i][j] = (a1.dot(b1) + 1.0) * (a2.dot(b2) + 1.0) - (i == j ? threshold : 0.0);
+        }
+    if (!positiveDefinite8(G))
+        return std::isfinite(G[0][0]) ? 0 : -1;
+    const Normalisation n1 = hartley ? hartleyOf(x1, idx, 8) : Normalisation();
+    const Normalisation n2 = hartley ? hartleyOf(x2, idx, 8) : Normalisation();
+    double X[8][9], v[9];
+    for (int k = 0; k < 8; ++k)
+        coplanarityRow(n1.s * (x1[at(idx, k)] - n1.mu), n2.s * (x2[at(idx, k)] - n2.mu), X[k]);
+    if (!nullVector8x9(X, v))
+        return 0;
+    Eigen::Matrix3d Ap;
+    Ap << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+    Eigen::Matrix3d A = n1.matrix().transpose() * Ap * n2.matrix();  // A = T1^T A' T2
+    const double norm = A.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm))
+        return -1;
+    A *= std::sqrt(2.0) / norm;  // eq. 5 corrected: ||A||^2 = 2
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            a[3 * r + c] = A(r, c);
+    return 1;
 }
 
 // ---- decomposition (3.(3)-(6)) -------------------------------------------------------------------
@@ -717,8 +850,10 @@ double refinePose(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const in
         }
         else
         {
+            // A rejected step below 1e-12 (radians, unit base) is rounding at the minimum: the
+            // larger damping that follows would only shorten it, and the pose stays as it is.
             lambda *= 10.0;
-            if (lambda > 1e8)
+            if (lambda > 1e8 || step.norm() < 1e-12)
                 break;
         }
     }
@@ -862,6 +997,55 @@ bool samePose(const RelativePose& a, const RelativePose& b)
     return (a.Q - b.Q).norm() < 1e-6 && (a.b - b.b).norm() < 1e-6;
 }
 
+// The solution (index into sols) whose basin holds the approximation `pose`: after the
+// cheirality choice of its four poses it lies within 0.02 (about 1 degree, in Q and b) of that
+// solution, where the refinement (3.(7)) converges to the solution itself; -1 for none.
+int convergedNear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, int count,
+                  RelativePose pose, const std::vector<Solution>& sols)
+{
+    if (sols.empty())
+        return -1;
+    resolveCheirality(x1, x2, nullptr, count, pose);
+    for (size_t j = 0; j < sols.size(); ++j)
+        if ((sols[j].pose.Q - pose.Q).norm() < 0.02 && (sols[j].pose.b - pose.b).norm() < 0.02)
+            return static_cast<int>(j);
+    return -1;
+}
+
+/* The refinement of one approximation (3.(7)), or its cost when options.refine is off. With
+`probe` (the RANSAC model among the approximations, refined first) an approximation first gets
+kProbeIterations; one whose cost is then still above kProbeFactor times the best solution's is
+taken as converging elsewhere, to a worse minimum that cannot be the answer, and is dropped
+(+inf) without the remaining iterations. */
+constexpr int kProbeIterations = 5;
+constexpr double kProbeFactor = 4.0;
+
+double refineApproximation(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, int count,
+                           const PipelineOptions& options, bool probe,
+                           const std::vector<Solution>& sols, RelativePose& pose, int& iterations)
+{
+    if (!options.refine)
+        return residualCost(x1, x2, nullptr, count, pose, options.residual);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Solution& s : sols)
+        best = std::min(best, s.cost);
+    const int first = std::min(options.maxIterations, kProbeIterations);
+    if (!probe || !(best < std::numeric_limits<double>::infinity()) ||
+        first == options.maxIterations)
+        return refinePose(x1, x2, nullptr, count, options.residual, options.maxIterations, pose,
+                          &iterations);
+    double cost = refinePose(x1, x2, nullptr, count, options.residual, first, pose, &iterations);
+    if (cost > kProbeFactor * best)
+        return std::numeric_limits<double>::infinity();
+    if (iterations < first)
+        return cost;  // converged
+    int more = 0;
+    cost = refinePose(x1, x2, nullptr, count, options.residual, options.maxIterations - first, pose,
+                      &more);
+    iterations += more;
+    return cost;
+}
+
 // The candidate eigenvectors (always the smallest) and their distinct approximations.
 struct Candidate
 {
@@ -985,6 +1169,9 @@ bool solveRelativeOrientation(const Eigen::Vector2d* x1, const Eigen::Vector2d* 
     for (int k = 0; k < extraCount; ++k)
         candidates.push_back(
             Candidate{extra[k], coplanarityMatrix(extra[k]), anglesFromPose(extra[k]), -2, 0u});
+    // Given poses (a RANSAC model, refined on these points) first: the approximations that then
+    // fall in their basin need no refinement of their own (convergedNear).
+    std::rotate(candidates.begin(), candidates.end() - extraCount, candidates.end());
 
     std::vector<Solution>& sols = result.solutions;
     // Refinement, selection and merging of candidates[first..).
@@ -995,12 +1182,24 @@ bool solveRelativeOrientation(const Eigen::Vector2d* x1, const Eigen::Vector2d* 
             Approximation approx;
             approx.angles = cand.angles;
             approx.eigenIndex = cand.eigenIndex;
+            const int near = extraCount > 0 && options.refine && cand.eigenIndex != -2
+                                 ? convergedNear(x1, x2, count, cand.pose, sols)
+                                 : -1;
+            if (near >= 0)
+            {
+                Solution& s = sols[near];
+                s.sources |= cand.sources;
+                if (s.eigenIndex < 0 || (cand.eigenIndex >= 0 && cand.eigenIndex < s.eigenIndex))
+                    s.eigenIndex = cand.eigenIndex;
+                approx.solution = near;
+                result.approximations.push_back(approx);
+                continue;
+            }
             RelativePose pose = cand.pose;
             int iterations = 0;
-            const double cost = options.refine
-                                    ? refinePose(x1, x2, nullptr, count, options.residual,
-                                                 options.maxIterations, pose, &iterations)
-                                    : residualCost(x1, x2, nullptr, count, pose, options.residual);
+            const bool probe = extraCount > 0 && options.selection == Selection::Cheirality;
+            const double cost =
+                refineApproximation(x1, x2, count, options, probe, sols, pose, iterations);
             int inFront = 0;
             if (options.selection == Selection::Cheirality)
             {
@@ -1127,14 +1326,48 @@ bool solveRelativeOrientation(const Eigen::Vector2d* x1, const Eigen::Vector2d* 
 int solveSample(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* sample,
                 int sampleSize, const PipelineOptions& options, RelativePose* out, int capacity)
 {
+    const double threshold = eigenvalueThreshold(options.yParallaxThreshold, sampleSize);
     LinearSolution lin;
-    if (!solveLinear(x1, x2, sample, sampleSize, options.linear, lin))
+    // Eight points and the SVD form: the lean null vector, unless a second eigenvalue lies under
+    // Th (then the SVD gives all nine, and their span is searched below).
+    const int lean =
+        sampleSize == 8 && options.linear.svd
+            ? solveLinearMinimal(x1, x2, sample, options.linear.hartley, threshold, lin.a[0])
+            : 0;
+    if (lean < 0)
+        return 0;
+    if (lean == 1)
+    {
+        lin.lambda[0] = 0.0;  // the null vector; every other eigenvalue is above Th
+        for (int k = 1; k < 9; ++k)
+            lin.lambda[k] = std::numeric_limits<double>::infinity();
+    }
+    else if (!solveLinear(x1, x2, sample, sampleSize, options.linear, lin))
         return 0;
     CandidateArray cands;
-    const int nc = collectCandidates(
-        lin, eigenvalueThreshold(options.yParallaxThreshold, sampleSize), options, cands);
+    const int nc = collectCandidates(lin, threshold, options, cands);
     if (nc >= 2)  // several eigenvectors at the noise level: a (near-)planar sample
         collectSubspace(lin, std::min(nc, 4), options, cands);
+    else if (cands.size > 1)
+    {
+        // One eigenvector: its angle sets (eqs. 15-23) approximate one coplanarity matrix, and
+        // only the one that fits the sample best is refined (the others nearly always converge
+        // to the same pose or to a worse one: refinement only for the model that can win).
+        int best = 0;
+        double bestCost = std::numeric_limits<double>::infinity();
+        for (int j = 0; j < cands.size; ++j)
+        {
+            const double c =
+                residualCost(x1, x2, sample, sampleSize, cands.items[j].pose, options.residual);
+            if (c < bestCost)
+            {
+                bestCost = c;
+                best = j;
+            }
+        }
+        cands.items[0] = cands.items[best];
+        cands.size = 1;
+    }
     int written = 0;
     for (int j = 0; j < cands.size && written < capacity; ++j)
     {

@@ -76,6 +76,16 @@ struct LinearSolution
 bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx, int count,
                  const LinearOptions& options, LinearSolution& out);
 
+/** The linear step of a minimal sample of 8 correspondences idx[0..8), lean: the null vector of
+ *  the 8 x 9 system of eq. 6 by one Householder QR of X^T (Hartley-normalised when `hartley`),
+ *  mapped back to the caller's rays with ||a||^2 = 2 (eq. 5), instead of the SVD of solveLinear().
+ *  @return 1 when a holds it and the other eight eigenvalues of eq. 9 (of X^T X in the caller's
+ *  rays, a^T a = 2) are all above `threshold` (a Cholesky test of X X^T - Th I): the single
+ *  candidate of eq. 12; 0 when another lies below (a near-planar sample: the caller takes
+ *  solveLinear() and the span search); -1 for non-finite input. */
+int solveLinearMinimal(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx,
+                       bool hartley, double threshold, CoplanarityVector& a);
+
 //! Th of eq. 12 for normalised coordinates (c = 1): 0.5 * yParallaxThreshold^2 * count.
 inline double eigenvalueThreshold(double yParallaxThreshold, int count)
 {

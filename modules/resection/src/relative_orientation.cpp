@@ -65,6 +65,8 @@ constexpr double kDefaultThresholdRatio = 2.0 / 45.0;
 constexpr int kMaxRefinementIterations = 1000;
 // A pure rotation explains every pair of rays to this RMS angle (radians): no base to determine.
 constexpr double kZeroBaseAngle = 1e-7;
+// Levenberg-Marquardt iterations of a local optimisation in the RANSAC loop.
+constexpr int kLocalIterations = 4;
 
 const Eigen::Matrix3d kFlip = Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> cv
 
@@ -420,12 +422,18 @@ public:
         return r * r;
     }
 
+    /* The local optimisation and the engine's final refinement: a few Levenberg-Marquardt
+     * iterations (kLocalIterations) on the inliers suffice to rank a model and regather its
+     * inliers; the rigorous refinement to convergence follows on the consensus set (3.(7), the
+     * RANSAC model as an approximation). Without that refinement (params.refine false), all of
+     * params.maxIterations. */
     bool refine(const std::vector<int>& inliers, Model& m) const
     {
         const core::RelativePose before = m.pose;
+        const int iterations = options_.refine ? std::min(options_.maxIterations, kLocalIterations)
+                                               : options_.maxIterations;
         core::refinePose(pair_.x1.data(), pair_.x2.data(), inliers.data(),
-                         static_cast<int>(inliers.size()), options_.residual,
-                         options_.maxIterations, m.pose);
+                         static_cast<int>(inliers.size()), options_.residual, iterations, m.pose);
         m.A = core::coplanarityMatrix(m.pose);
         return m.pose.Q != before.Q || m.pose.b != before.b;
     }

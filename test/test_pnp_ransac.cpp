@@ -496,6 +496,44 @@ TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
     }
 }
 
+// Issue 14: the defaults (2 px, confidence 0.999, at most 10,000 samples) hold at 90 % outliers on
+// the scenes of perf/perf_pnp_ransac.cpp (3,000 points, 0.5 px noise): every one of 20 seeded
+// scenes gives the pose, and the loop ends by its confidence, not by the cap. Samples of four
+// (the old veto of the fourth point) needed log(0.001) / log(1 - 0.1^4) ~ 69,000 samples and
+// found 10 of 20; samples of three need ~6,900.
+TEST(PnPRansacSweep, DefaultsHoldAtNinetyPercentOutliers)
+{
+    const int seeds = kSanitized ? 4 : 20;
+    std::vector<PnPScene> scenes(static_cast<size_t>(seeds));
+    std::vector<SolverRun> runs(scenes.size());
+    parallelFor(seeds, [&](int k) {
+        SceneSpec spec = sweepSpec(0.1, k);
+        spec.noise = 0.5;
+        scenes[static_cast<size_t>(k)] = makePnPScene(spec);
+        runs[static_cast<size_t>(k)] =
+            runOurs(scenes[static_cast<size_t>(k)], cv::resection::RansacParams());
+    });
+    Cell cell;
+    long long iterations = 0, scored = 0;
+    for (int k = 0; k < seeds; ++k)
+    {
+        const SolverRun& r = runs[static_cast<size_t>(k)];
+        const std::string repro =
+            reproduction(scenes[static_cast<size_t>(k)], cv::resection::RansacParams());
+        cell.add(r);
+        ASSERT_TRUE(r.ok) << repro;
+        EXPECT_LT(r.rotationError, kSuccessRotation) << repro;
+        EXPECT_EQ(r.report.stopReason, cv::resection::RANSAC_STOP_CONFIDENCE) << repro;
+        EXPECT_EQ(contractViolations(scenes[static_cast<size_t>(k)], r, 2.0), "") << repro;
+        iterations += r.report.iterations;
+        scored += r.report.modelsScored;
+    }
+    printCell("defaults, 90 % outliers, 0.5 px", "ours cv::resection::solvePnPRansac", cell);
+    std::cout << "[ stats    ] defaults, 90 % outliers: mean iterations " << iterations / seeds
+              << ", mean models scored " << scored / seeds << std::endl;
+    EXPECT_EQ(cell.successes, seeds);
+}
+
 // =================================================================================================
 // Cross-check on identical data
 // =================================================================================================
@@ -722,10 +760,16 @@ size_t symmetricDifference(const std::vector<int>& a, const std::vector<int>& b)
     return d.size();
 }
 
+// The fourth point selects among the P3P's solutions and vetoes no sample: the samples of three
+// are those of a run without it, so it never scores more models; it scores fewer whenever a clean
+// sample's fourth point is an inlier (a share w^4 of the draws, w the inlier ratio): over the
+// seeds of every ratio from 0.5 on, and over all. Both end in the same pose.
 TEST(PnPRansacOptions, FourthPointCheckAgreesAndCutsTheModelsScored)
 {
     long long scoredOn = 0, scoredOff = 0;
     for (double ratio : {0.2, 0.3, 0.5, 0.7, 0.9})
+    {
+        long long ratioOn = 0, ratioOff = 0;
         for (int s = 0; s < (kSanitized ? 2 : 5); ++s)
         {
             const PnPScene sc = makePnPScene(sweepSpec(ratio, s));
@@ -741,10 +785,19 @@ TEST(PnPRansacOptions, FourthPointCheckAgreesAndCutsTheModelsScored)
             EXPECT_LT(rotationBetweenRuns(a, b), 1e-5) << reproduction(sc, on);
             EXPECT_LT((a.tvec - b.tvec).norm(), 1e-4) << reproduction(sc, on);
             EXPECT_LT(b.rotationError, 1e-3) << reproduction(sc, off);
-            EXPECT_LT(a.report.modelsScored, b.report.modelsScored) << reproduction(sc, on);
-            scoredOn += a.report.modelsScored;
-            scoredOff += b.report.modelsScored;
+            EXPECT_LE(a.report.modelsScored, b.report.modelsScored) << reproduction(sc, on);
+            EXPECT_EQ(a.report.iterations, b.report.iterations) << reproduction(sc, on);
+            ratioOn += a.report.modelsScored;
+            ratioOff += b.report.modelsScored;
         }
+        if (ratio >= 0.5)
+        {
+            EXPECT_LT(ratioOn, ratioOff) << "ratio " << ratio;
+        }
+        scoredOn += ratioOn;
+        scoredOff += ratioOff;
+    }
+    EXPECT_LT(scoredOn, scoredOff);
     std::cout << "[ stats    ] models scored, fourth-point check on / off: " << scoredOn << " / "
               << scoredOff << std::endl;
 }
@@ -799,15 +852,47 @@ TEST(PnPRansacOptions, ScoringAndOptimisationVariantsAllSucceed)
     }
 }
 
-// With refine on, the returned pose is the least-squares fit (reprojection error) of its inliers,
-// whatever the score: cv::solvePnPRefineLM started from it on the same inliers must not lower the
-// RMS error (beyond rounding). Also for localOptimization alone (refine off): the LO re-estimate of
-// the best model is a least-squares fit of the inliers it was fitted to.
-TEST(PnPRansacOptions, RefinedPoseIsTheLeastSquaresFitOfItsInliers)
+// With refine on, the returned pose minimises the Cauchy loss sum c^2 log(1 + e^2 / c^2) of the
+// reprojection errors e of its inliers, c = 2 threshold (issue 14), whatever the score: no
+// perturbation of the pose (1e-6 rad about each axis, 1e-6 units along each axis, both signs)
+// lowers that loss, computed here in pixels through K, independently of the module. Without the
+// loss (least squares) the pose would fail it: the check is printed for the least-squares fit
+// (cv::solvePnPRefineLM from the returned pose on the same inliers) too, which must differ.
+double cauchyLoss(const PnPScene& sc, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                  const std::vector<int>& inliers, double c)
 {
+    double sum = 0.0;
+    for (int i : inliers)
+    {
+        const double e = reprojectionErrorOf(sc, R, t, i);
+        sum += c * c * std::log1p(e * e / (c * c));
+    }
+    return sum;
+}
+
+//! Whether some perturbation of (R, t) lowers the Cauchy loss beyond rounding.
+bool cauchyDescentExists(const PnPScene& sc, const Eigen::Matrix3d& R, const Eigen::Vector3d& t,
+                         const std::vector<int>& inliers, double c)
+{
+    const double f0 = cauchyLoss(sc, R, t, inliers, c);
+    for (int axis = 0; axis < 6; ++axis)
+        for (double h : {1e-6, -1e-6})
+        {
+            Eigen::Vector3d w = Eigen::Vector3d::Zero(), dt = Eigen::Vector3d::Zero();
+            (axis < 3 ? w : dt)(axis % 3) = h;
+            const Eigen::Matrix3d Rp = axis < 3 ? rotationFromRvec(w) * R : R;
+            if (cauchyLoss(sc, Rp, t + dt, inliers, c) < f0 * (1.0 - 1e-12))
+                return true;
+        }
+    return false;
+}
+
+TEST(PnPRansacOptions, RefinedPoseMinimisesTheCauchyLossOfItsInliers)
+{
+    const double c = 2.0 * kThreshold;
     for (int score : {cv::resection::RANSAC_SCORE_MSAC, cv::resection::RANSAC_SCORE_INLIER_COUNT})
     {
-        int notConverged = 0, runs = 0;
+        int notMinimal = 0, lsNotMinimal = 0, runs = 0;
         for (double ratio : {0.3, 0.6, 0.9})
             for (int s = 0; s < 4; ++s)
             {
@@ -816,6 +901,16 @@ TEST(PnPRansacOptions, RefinedPoseIsTheLeastSquaresFitOfItsInliers)
                 p.score = score;
                 const SolverRun r = runOurs(sc, p);
                 ASSERT_TRUE(r.ok) << reproduction(sc, p);
+                const Eigen::Matrix3d R = rotationFromRvec(r.rvec);
+                ++runs;
+                const bool descent = cauchyDescentExists(sc, R, r.tvec, r.inliers, c);
+                notMinimal += descent;
+                EXPECT_FALSE(descent)
+                    << "score " << score << ": a perturbation lowers the Cauchy loss of the "
+                    << r.inliers.size() << " inliers of the returned pose ("
+                    << std::setprecision(12) << cauchyLoss(sc, R, r.tvec, r.inliers, c) << ")\n"
+                    << reproduction(sc, p);
+                // The least-squares fit of the same inliers is not the Cauchy minimiser.
                 std::vector<cv::Point3d> X;
                 std::vector<cv::Point2d> x;
                 for (int i : r.inliers)
@@ -828,32 +923,14 @@ TEST(PnPRansacOptions, RefinedPoseIsTheLeastSquaresFitOfItsInliers)
                 cv::solvePnPRefineLM(
                     X, x, sc.K, cv::noArray(), rvec, tvec,
                     cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-15));
-                SolverRun polished = r;
-                polished.rvec = eigenVector3(rvec);
-                polished.tvec = eigenVector3(tvec);
-                const std::vector<double> e0 = residuals(sc, r), e1 = residuals(sc, polished);
-                double s0 = 0.0, s1 = 0.0;
-                for (int i : r.inliers)
-                {
-                    s0 += e0[static_cast<size_t>(i)] * e0[static_cast<size_t>(i)];
-                    s1 += e1[static_cast<size_t>(i)] * e1[static_cast<size_t>(i)];
-                }
-                const double rms0 = std::sqrt(s0 / r.inliers.size()),
-                             rms1 = std::sqrt(s1 / r.inliers.size());
-                ++runs;
-                if (!(rms1 >= rms0 * (1.0 - 1e-9)))
-                    ++notConverged;
-                EXPECT_GE(rms1, rms0 * (1.0 - 1e-9))
-                    << "score " << score
-                    << ": the returned pose is not the least-squares fit of its "
-                    << r.inliers.size() << " inliers: RMS " << std::setprecision(12) << rms0
-                    << " px, polished " << rms1 << " px; rotation error " << r.rotationError
-                    << " rad, polished " << rotationErrorOf(sc, polished.rvec) << " rad\n"
-                    << reproduction(sc, p);
+                lsNotMinimal += cauchyDescentExists(sc, rotationFromRvec(eigenVector3(rvec)),
+                                                    eigenVector3(tvec), r.inliers, c);
             }
         std::cout << "[ stats    ] score " << score
-                  << ": returned pose not the LS fit of its inliers in " << notConverged << " of "
-                  << runs << " runs" << std::endl;
+                  << ": returned pose not the Cauchy minimiser of its inliers in " << notMinimal
+                  << " of " << runs << " runs; the least-squares fit of the same inliers in "
+                  << lsNotMinimal << std::endl;
+        EXPECT_GT(lsNotMinimal, runs / 2) << "the check cannot tell the two losses apart";
     }
 }
 
@@ -992,12 +1069,18 @@ TEST(PnPRansacNoPose, DegenerateDataReturnsFalseWithEmptyOutputs)
                                                            inl, cv::resection::RansacParams(), rep))
             << c.name;
         expectNoPose(ok, rvec, tvec, inl, rep, c.name);
-        // Every sample is degenerate. With 40 points the default 10,000 samples come first; without
-        // a cap the loop stops by itself and says why: bound (c) after 18,034 samples, or (a) after
-        // 631,297 (C(40, 4) ln 1000) for the repeated image point, whose minimum support (all
-        // pixels in one spot: chance explains any support) is out of reach.
+        // Every sample is degenerate. With samples of three, bound (c) of the repeated or collinear
+        // object points (a minimum support of a few points out of 40) comes before the default
+        // 10,000 samples: the loop stops by itself, as degenerate. The repeated image point's
+        // minimum support (all pixels in one spot: chance explains any support) is out of reach,
+        // so only (a) stops it: after 68,314 samples (C(40, 3) ln 1000 / (1 - 1/A), samples of
+        // three with the SPRT) without a cap, after the 10,000 with the default.
+        const bool imageRepeated = std::string(c.name) == "one repeated image point";
         EXPECT_EQ(rep.degenerateSamples, rep.iterations) << c.name;
-        EXPECT_EQ(rep.stopReason, cv::resection::RANSAC_STOP_MAX_ITERATIONS) << c.name;
+        EXPECT_EQ(rep.stopReason, imageRepeated ? cv::resection::RANSAC_STOP_MAX_ITERATIONS
+                                                : cv::resection::RANSAC_STOP_DEGENERATE)
+            << c.name;
+        EXPECT_LE(rep.iterations, 10000) << c.name;
         cv::resection::RansacParams unbounded;
         unbounded.maxIterations = std::numeric_limits<int>::max();
         ok = cv::resection::solvePnPRansac(c.X, c.x, K, cv::noArray(), rvec, tvec, inl, unbounded,
@@ -1005,7 +1088,7 @@ TEST(PnPRansacNoPose, DegenerateDataReturnsFalseWithEmptyOutputs)
         expectNoPose(ok, rvec, tvec, inl, rep, c.name);
         EXPECT_EQ(rep.stopReason, cv::resection::RANSAC_STOP_DEGENERATE) << c.name;
         EXPECT_EQ(rep.degenerateSamples, rep.iterations) << c.name;
-        EXPECT_LE(rep.iterations, 631297) << c.name;
+        EXPECT_LE(rep.iterations, 68314) << c.name;
         // The Mat form of the inliers too.
         cv::Mat inlMat = cv::Mat::ones(3, 1, CV_32S);
         ok = cv::resection::solvePnPRansac(c.X, c.x, K, cv::noArray(), rvec, tvec, inlMat);
@@ -1101,10 +1184,11 @@ TEST(PnPRansacInput, SkewedCameraMatrixKeepsThresholdsInPixels)
     const SolverRun r = runOurs(sc, p);
     ASSERT_TRUE(r.ok);
     EXPECT_EQ(contractViolations(sc, r, p.threshold), "") << "skew " << sc.K(0, 1) << " px";
-    // Point 7 (1.95 px off) is an inlier, so the refined pose is the least-squares fit of all 60
-    // points, not the truth. OpenCV's camera model has no skew (cv::solvePnPRefineLM cannot serve),
-    // so check optimality directly: the pixel cost through the skewed K does not decrease when the
-    // pose moves by 1e-6 along any of its six parameters.
+    // Point 7 (1.95 px off) is an inlier, so the refined pose is the minimiser of the Cauchy loss
+    // (scale 4 px = 2 threshold) of all 60 points, not the truth. OpenCV's camera model has no
+    // skew (cv::solvePnPRefineLM cannot serve), so check optimality directly: the pixel loss
+    // through the skewed K does not decrease when the pose moves by 1e-6 along any of its six
+    // parameters.
     ASSERT_EQ(r.inliers.size(), sc.objectPoints.size());
     auto cost = [&](const Eigen::Vector3d& rv, const Eigen::Vector3d& tv) {
         const Eigen::Matrix3d R = rotationFromRvec(rv);
@@ -1116,13 +1200,15 @@ TEST(PnPRansacInput, SkewedCameraMatrixKeepsThresholdsInPixels)
             const double u =
                 sc.K(0, 0) * xc.x() / xc.z() + sc.K(0, 1) * xc.y() / xc.z() + sc.K(0, 2);
             const double v = sc.K(1, 1) * xc.y() / xc.z() + sc.K(1, 2);
-            c += (u - sc.imagePoints[i].x) * (u - sc.imagePoints[i].x) +
-                 (v - sc.imagePoints[i].y) * (v - sc.imagePoints[i].y);
+            const double e2 = (u - sc.imagePoints[i].x) * (u - sc.imagePoints[i].x) +
+                              (v - sc.imagePoints[i].y) * (v - sc.imagePoints[i].y);
+            c += 16.0 * std::log1p(e2 / 16.0);  // c^2 log(1 + e^2 / c^2) at c = 4 px
         }
         return c;
     };
     const double c0 = cost(r.rvec, r.tvec);
-    EXPECT_LT(cost(Eigen::Vector3d(sc.rvec()[0], sc.rvec()[1], sc.rvec()[2]), sc.t), 1.95 * 1.96);
+    EXPECT_LT(cost(Eigen::Vector3d(sc.rvec()[0], sc.rvec()[1], sc.rvec()[2]), sc.t),
+              16.0 * std::log1p(1.95 * 1.96 / 16.0));
     for (int k = 0; k < 6; ++k)
         for (double h : {1e-6, -1e-6})
         {
@@ -1262,14 +1348,14 @@ TEST(PnPRansacReport, MaxIterationsCapsTheSamples)
     cv::Mat rvec, tvec;
     cv::resection::solvePnPRansac(sc.objectPoints, sc.imagePoints, sc.K, cv::noArray(), rvec, tvec,
                                   cv::noArray(), p, rep);
-    EXPECT_EQ(rep.iterations, 500);  // w = 0.1 needs ~69,000: the cap stops it
+    EXPECT_EQ(rep.iterations, 500);  // w = 0.1 needs ~6,900: the cap stops it
     EXPECT_EQ(rep.stopReason, cv::resection::RANSAC_STOP_MAX_ITERATIONS);
     // And the Fischler-Bolles bound stops a clean scene early.
     const PnPScene clean = makePnPScene(sweepSpec(0.9, 0));
     cv::resection::solvePnPRansac(clean.objectPoints, clean.imagePoints, clean.K, cv::noArray(),
                                   rvec, tvec, cv::noArray(), sweepParams(0), rep);
     EXPECT_TRUE(rep.success);
-    EXPECT_LE(rep.iterations, 30);  // k = log(0.001) / log(1 - 0.9^4) = 7
+    EXPECT_LE(rep.iterations, 30);  // k = log(0.001) / log(1 - 0.999 * 0.9^3) = 6
     EXPECT_EQ(rep.stopReason, cv::resection::RANSAC_STOP_CONFIDENCE);
     EXPECT_GE(rep.inlierCount, rep.minimumSupport);
 }

@@ -17,14 +17,16 @@ struct CameraPose
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
 };
 
-/** Minimises sum_i |A (proj(R X_i + t) - x_i)|^2 over the pose, for the points i in indices
- *  (all count points when indices is null). x_i are normalised image coordinates (x/z, y/z);
+/** Minimises sum_i rho(|A (proj(R X_i + t) - x_i)|^2) over the pose, for the points i in indices
+ *  (all count points when indices is null): rho(s) = s (least squares) for cauchyScale = 0, else
+ *  the Cauchy loss rho(s) = c^2 log(1 + s / c^2), c = cauchyScale pixels (Levenberg-Marquardt on
+ *  its iteratively reweighted normal equations). x_i are normalised image coordinates (x/z, y/z);
  *  A = [fx s; 0 fy], the upper-left of the camera matrix, turns their differences into pixels.
  *  Points behind the camera make a step fail. Rotation updates are R <- exp([w]x) R.
  *  @return true when the cost decreased (pose updated), false when it was left unchanged. */
 bool refinePose(const Eigen::Vector3d* objectPoints, const Eigen::Vector2d* imagePoints,
                 const int* indices, int count, const Eigen::Matrix2d& pixelScale, CameraPose& pose,
-                int maxIterations = 10);
+                int maxIterations = 10, double cauchyScale = 0.0);
 
 }  // namespace core
 }  // namespace resection

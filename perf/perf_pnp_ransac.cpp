@@ -4,8 +4,7 @@
 // for every solver in one run:
 //
 //  500pts_30out    500 points, 30 % outliers, 0.5 px noise
-//  3000pts_50out   3,000 points, 50 % outliers, 0.5 px noise
-//  3000pts_80out   3,000 points, 80 % outliers, 0.5 px noise
+//  3000pts_XXout   3,000 points, XX = 10, 30, 50, 70, 80, 90, 95 % outliers, 0.5 px noise (issue 14)
 //
 // Every solver gets the same settings: threshold 2 px (OpenGV: 1 - cos(atan(2 px / f))),
 // confidence 0.999, at most 10,000 iterations (the defaults of cv::resection::RansacParams):
@@ -15,17 +14,18 @@
 //  cv_P3P          cv::solvePnPRansac(..., iterationsCount, 2 px, 0.999, inliers, SOLVEPNP_P3P)
 //  cv_AP3P         the same with SOLVEPNP_AP3P
 //  cv_USAC         cv::solvePnPRansac(..., inliers, UsacParams) with its default method
+//  cv_MAGSAC       cv::solvePnPRansac(..., iterationsCount, 2 px, 0.999, inliers, USAC_MAGSAC)
 //  opengv          opengv::sac::Ransac<AbsolutePoseSacProblem>(KNEIP).computeModel(); the adapter
 //                  (unit bearings, points) of every instance is built once, outside the timing
 //  opengv_optimize the same plus AbsolutePoseSacProblem::optimizeModelCoefficients on the inliers
 //                  (the two OpenGV rows only when OpenGV was found)
 //
-// Each benchmark iteration is one pass over the first `timed` instances of the scene (all 16, or
-// 4 at 80 % outliers), so every repetition times the same calls: RANSAC times vary several-fold
+// Each benchmark iteration is one pass over the first `timed` instances of the scene (16, or fewer
+// at 70 % outliers and more), so every repetition times the same calls: RANSAC times vary several-fold
 // between instances, and a run of one or two calls per repetition would time different
 // instances for different solvers. Time = per pass; items_per_second = calls per second. Counters:
 //  rot_err         mean rotation error (rad) of the calls timed;
-//  med_rot_err     median rotation error over all kInstances instances (one untimed pass per
+//  med_rot_err     median rotation error over all `instances` of the scene (one untimed pass per
 //                  benchmark, the same instances for every solver; +inf counted for no pose);
 //  success         share of those instances with a pose within 1e-3 rad.
 // After the table the ratios of perf/peers.json (program perf_pnp_ransac) are printed from the
@@ -74,7 +74,7 @@ using Problem = opengv::sac_problems::absolute_pose::AbsolutePoseSacProblem;
 #endif
 
 constexpr std::uint64_t kSeed = 20240611u;
-constexpr int kInstances = 16;
+constexpr int kMaxInstances = 20;
 constexpr double kThreshold = 2.0;
 constexpr double kConfidence = 0.999;
 constexpr int kMaxIterations = 10000;
@@ -84,15 +84,19 @@ struct SceneDef
     const char* name;
     int points;
     double outliers;
-    int timed;  //!< instances 0..timed-1 make one benchmark iteration (<= kInstances)
+    int instances;  //!< seeded scenes of the accuracy pass (<= kMaxInstances)
+    int timed;      //!< instances 0..timed-1 make one benchmark iteration (<= instances)
 };
 
-// The slow peers take ~0.3 s per call at 80 % outliers: a pass over 4 instances keeps ten
-// repetitions of them within a minute.
-const SceneDef kScenes[] = {{"500pts_30out", 500, 0.3, kInstances},
-                            {"3000pts_50out", 3000, 0.5, kInstances},
-                            {"3000pts_80out", 3000, 0.8, 4}};
-constexpr int kSceneCount = 3;
+// The slow peers take ~0.3 s per call at 80 % outliers and run to maxIterations beyond: a pass over
+// 4 (2) instances keeps ten repetitions of them within a minute. The rows of issue 14 (3,000 points
+// x 10..95 % outliers) have 20 scenes each for the success counts.
+const SceneDef kScenes[] = {
+    {"500pts_30out", 500, 0.3, 16, 16},   {"3000pts_10out", 3000, 0.1, 20, 16},
+    {"3000pts_30out", 3000, 0.3, 20, 16}, {"3000pts_50out", 3000, 0.5, 20, 16},
+    {"3000pts_70out", 3000, 0.7, 20, 8},  {"3000pts_80out", 3000, 0.8, 20, 4},
+    {"3000pts_90out", 3000, 0.9, 20, 2},  {"3000pts_95out", 3000, 0.95, 20, 2}};
+constexpr int kSceneCount = static_cast<int>(sizeof(kScenes) / sizeof(kScenes[0]));
 
 enum class Solver
 {
@@ -100,6 +104,7 @@ enum class Solver
     CvP3P,
     CvAP3P,
     CvUsac,
+    CvMagsac,
     OpenGV,
     OpenGVOptimize
 };
@@ -112,13 +117,15 @@ const char* solverName(Solver s)
     case Solver::CvP3P: return "cv_P3P";
     case Solver::CvAP3P: return "cv_AP3P";
     case Solver::CvUsac: return "cv_USAC";
+    case Solver::CvMagsac: return "cv_MAGSAC";
     case Solver::OpenGV: return "opengv";
     case Solver::OpenGVOptimize: return "opengv_optimize";
     }
     return "?";
 }
 
-const Solver kSolvers[] = {Solver::Ours,   Solver::CvP3P,         Solver::CvAP3P, Solver::CvUsac,
+const Solver kSolvers[] = {Solver::Ours,   Solver::CvP3P,         Solver::CvAP3P,
+                           Solver::CvUsac, Solver::CvMagsac,
 #if RESECTION_PERF_HAVE_OPENGV
                            Solver::OpenGV, Solver::OpenGVOptimize
 #endif
@@ -144,7 +151,7 @@ struct Scenes
     {
         byScene.resize(kSceneCount);
         for (int s = 0; s < kSceneCount; ++s)
-            for (int i = 0; i < kInstances; ++i)
+            for (int i = 0; i < kScenes[s].instances; ++i)
             {
                 SceneSpec spec;
                 spec.seed = kSeed + static_cast<std::uint64_t>(i);
@@ -215,6 +222,11 @@ double solveOnce(Solver solver, const Instance& in, Outputs& o)
                                 o.inliersMat, up);
         break;
     }
+    case Solver::CvMagsac:
+        ok = cv::solvePnPRansac(sc.objectPoints, sc.imagePoints, in.K, cv::noArray(), o.rvec,
+                                o.tvec, false, kMaxIterations, static_cast<float>(kThreshold),
+                                kConfidence, o.inliersMat, cv::USAC_MAGSAC);
+        break;
     case Solver::OpenGV:
     case Solver::OpenGVOptimize: {
 #if RESECTION_PERF_HAVE_OPENGV
@@ -295,7 +307,7 @@ void runBenchmark(benchmark::State& state, Solver solver, int scene)
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(timed));
     state.counters["rot_err"] = calls ? errSum / static_cast<double>(calls) : 0.0;
     state.counters["med_rot_err"] = acc.median;
-    state.counters["success"] = static_cast<double>(acc.successes) / kInstances;
+    state.counters["success"] = static_cast<double>(acc.successes) / kScenes[scene].instances;
 }
 
 std::string benchmarkName(Solver solver, int scene)
@@ -321,19 +333,24 @@ int main(int argc, char** argv)
     const auto after = [](const resection_perf::RatioReporter& reporter) {
         std::printf(
             "settings of every solver: threshold %.1f px, confidence %.3f, maxIterations %d, "
-            "%d instances per scene, one thread\n",
-            kThreshold, kConfidence, kMaxIterations, kInstances);
+            "one thread\n",
+            kThreshold, kConfidence, kMaxIterations);
         for (int s = 0; s < kSceneCount; ++s)
+        {
+            const double oursNs = reporter.nanoseconds(benchmarkName(Solver::Ours, s));
             for (Solver solver : kSolvers)
             {
-                if (reporter.nanoseconds(benchmarkName(solver, s)) < 0.0)
+                const double ns = reporter.nanoseconds(benchmarkName(solver, s));
+                if (ns < 0.0)
                     continue;
                 const Accuracy& a = accuracy(solver, s);
                 std::printf(
-                    "accuracy %-30s median rot err %.3g rad, worst %.3g rad, %d/%d within 1e-3 "
-                    "rad\n",
-                    benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes, kInstances);
+                    "accuracy %-30s median rot err %.3g rad, worst %.3g rad, %2d/%d within 1e-3 "
+                    "rad, ours/this time %.3f\n",
+                    benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes,
+                    kScenes[s].instances, oursNs >= 0.0 ? oursNs / ns : -1.0);
             }
+        }
     };
     return resection_perf::runMain(argc, argv, "perf_pnp_ransac", prepare, after);
 }

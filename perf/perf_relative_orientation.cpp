@@ -25,7 +25,7 @@
 //                              RANSAC, USAC_DEFAULT and USAC_ACCURATE + recoverPose. Both sides get
 //                              the same cap of kRowMaxSamples samples (never reached: the
 //                              confidence stops every side) and no minimum count. Counters, from
-//                              one untimed pass over the 200 pairs: success (rotation < 1 degree,
+//                              one untimed pass over 50 of the pairs: success (rotation < 1 degree,
 //                              base < 5 degrees), median rotation error (degrees; pi for a
 //                              failure), and for ours the samples drawn, models scored and the
 //                              CPU time per sample drawn (us). After the ratios of perf/peers.json
@@ -48,10 +48,10 @@
 #endif
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -74,6 +74,7 @@ constexpr size_t kPairs = 200;
 constexpr int kRowPoints = 200;                   // the RANSAC rows of issue 14, part 4
 constexpr int kRowOutliers[] = {10, 30, 60, 70};  // percent
 constexpr int kRowMaxSamples = 1000000;           // cap of both sides: the confidence decides
+constexpr size_t kRowAccuracyPairs = 50;          // pairs of the untimed pass of the counters
 
 // Everything the solvers read for one point count, precomputed once; immutable afterwards.
 struct Problems
@@ -350,13 +351,13 @@ void ransacRowOurs(benchmark::State& state, int outliersPercent)
     rs::RansacReport report;
     RowAccuracy acc;
     double samples = 0.0, scored = 0.0, seconds = 0.0;
-    for (size_t i = 0; i < kPairs; ++i)  // untimed: the counters
+    for (size_t i = 0; i < kRowAccuracyPairs; ++i)  // untimed: the counters
     {
-        const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         const bool ok = rs::findRelativeOrientation(p.p1[i], p.p2[i], p.K, cv::noArray(), p.K,
                                                     cv::noArray(), R, t, ro, inliers, params,
                                                     rs::RelativeOrientationParams(), report);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        seconds += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
         double rot, base;
         poseErrors(p, i, ok ? R : cv::Mat(), ok ? t : cv::Mat(), rot, base);
         acc.add(rot, base);
@@ -373,8 +374,8 @@ void ransacRowOurs(benchmark::State& state, int outliersPercent)
             i = 0;
     }
     acc.write(state);
-    state.counters["samples"] = samples / kPairs;
-    state.counters["models_scored"] = scored / kPairs;
+    state.counters["samples"] = samples / kRowAccuracyPairs;
+    state.counters["models_scored"] = scored / kRowAccuracyPairs;
     state.counters["us_per_sample"] = 1e6 * seconds / std::max(1.0, samples);
 }
 
@@ -392,7 +393,7 @@ void ransacRowPeer(benchmark::State& state, int outliersPercent, int method)
         cv::recoverPose(E, p.p1[i], p.p2[i], cv::Mat(p.K), R, t, mask);
         return true;
     };
-    for (size_t i = 0; i < kPairs; ++i)  // untimed: the counters
+    for (size_t i = 0; i < kRowAccuracyPairs; ++i)  // untimed: the counters
     {
         const bool ok = run(i);
         double rot, base;

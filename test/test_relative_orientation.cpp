@@ -704,6 +704,77 @@ TEST(RelativeKernel, LinearStepSvdAgainstThePaperLiteralForm)
         }
 }
 
+TEST(RelativeKernel, LeanMinimalLinearStepEqualsTheSvdPath)
+{
+    // The lean eight-point step of the RANSAC samples (Householder null vector, Cholesky test of
+    // X X^T - Th I) against solveLinear's SVD on the same eight points: the same null vector (up to
+    // sign), returned exactly when every other eigenvalue of eq. 9 lies above Th; noise-free, the
+    // true A to rounding level; a planar sample (several eigenvalues at zero) goes to the SVD path.
+    for (Scene scene : {Scene::Volume, Scene::Planar})
+        for (double noise : {0.0, 0.5})
+        {
+            PairOptions o;
+            o.scene = scene;
+            o.points = 8;
+            o.noisePx = noise;
+            int lean = 0;
+            double worst = 0.0, worstTruth = 0.0;
+            const int count = trials(300);
+            for (int i = 0; i < count; ++i)
+            {
+                const StereoPair sp = makePair(o, kSeed + 90, static_cast<std::uint64_t>(i));
+                std::vector<Eigen::Vector2d> x1, x2;
+                normalised(sp, x1, x2);
+                const int idx[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+                const double th = core::eigenvalueThreshold(2.0 / sp.f(), 8);  // 2 px
+                core::LinearSolution lin;
+                ASSERT_TRUE(
+                    core::solveLinear(x1.data(), x2.data(), idx, 8, core::LinearOptions(), lin));
+                // The unnormalised eigenvalues decide (eq. 9 in the caller's rays).
+                core::LinearOptions raw;
+                raw.hartley = false;
+                core::LinearSolution plain;
+                ASSERT_TRUE(core::solveLinear(x1.data(), x2.data(), idx, 8, raw, plain));
+                core::CoplanarityVector a;
+                const int r = core::solveLinearMinimal(x1.data(), x2.data(), idx, true, th, a);
+                ASSERT_GE(r, 0) << sp.describe();
+                if (plain.lambda[1] > 1.001 * th)
+                {
+                    EXPECT_EQ(r, 1) << sp.describe();
+                }
+                if (plain.lambda[1] < 0.999 * th)
+                {
+                    EXPECT_EQ(r, 0) << sp.describe();
+                }
+                if (r != 1)
+                    continue;
+                ++lean;
+                worst = std::max(worst, upToSign(matrixOf(a), matrixOf(lin.a[0])));
+                if (noise == 0.0)
+                    worstTruth = std::max(
+                        worstTruth,
+                        upToSign(matrixOf(a),
+                                 core::coplanarityMatrix(core::poseFromRotations(sp.m, sp.n))));
+            }
+            std::cout << "[ stats    ] lean eight-point step, " << sceneName(scene) << ", " << noise
+                      << " px: " << lean << "/" << count << " lean, max difference " << worst
+                      << " to the SVD path, " << worstTruth << " to the truth" << std::endl;
+            if (scene == Scene::Planar && noise == 0.0)
+            {
+                EXPECT_EQ(lean, 0);  // rank 6: always the SVD path and its span search
+            }
+            else if (scene == Scene::Volume)
+            {
+                EXPECT_GT(lean, count / 2);
+                EXPECT_LT(worst, noise == 0.0 ? 1e-9 : 1e-6);
+            }
+            if (scene == Scene::Volume && noise == 0.0)
+            {
+                EXPECT_LT(worstTruth, 1e-9);
+            }
+        }
+}
+
 TEST(RelativeKernel, CrossCheckOpenGVEightptAndRecoverPose)
 {
     // Noise-free: the linear solution is OpenGV's eight-point essential matrix up to scale

@@ -604,7 +604,11 @@ int essentialInSubspace(const Eigen::Matrix3d* basis, int d, double accept, Eige
             const Eigen::Matrix<double, 9, 1> rn = essentialResidual(basis, d, next, Bn);
             if (rn.squaredNorm() < cost)
             {
-                const bool converged = step.norm() < 1e-13;
+                // Converged, or at a minimum of ||B B^T B - B|| above zero (noisy data: no exact
+                // essential matrix in the span), where the steps only creep: a decrease below
+                // 1e-9 of the cost moves B far less than the refinement that follows resolves.
+                const bool converged =
+                    step.norm() < 1e-13 || cost - rn.squaredNorm() <= 1e-9 * cost;
                 alpha = next;
                 r = rn;
                 B = Bn;
@@ -613,8 +617,8 @@ int essentialInSubspace(const Eigen::Matrix3d* basis, int d, double accept, Eige
                 if (converged)
                     break;
             }
-            else if ((mu *= 10.0) > 1e8)
-                break;
+            else if ((mu *= 10.0) > 1e8 || step.norm() < 1e-12)
+                break;  // no descent even for a step at rounding level
         }
         if (!(std::sqrt(cost) < accept))
             continue;

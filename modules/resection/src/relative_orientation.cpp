@@ -66,7 +66,7 @@ constexpr int kMaxRefinementIterations = 1000;
 // A pure rotation explains every pair of rays to this RMS angle (radians): no base to determine.
 constexpr double kZeroBaseAngle = 1e-7;
 // Levenberg-Marquardt iterations of a local optimisation in the RANSAC loop.
-constexpr int kLocalIterations = 4;
+constexpr int kLocalIterations = 2;
 
 const Eigen::Matrix3d kFlip = Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> cv
 
@@ -533,8 +533,12 @@ bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray 
 {
     CV_INSTRUMENT_REGION();
     const char* fn = "findRelativeOrientation";
-    const core::RansacOptions opt = detail::ransacOptions(params, fn);
+    core::RansacOptions opt = detail::ransacOptions(params, fn);
     checkParams(roParams, fn);
+    // The rigorous refinement of 3.(7) runs on the consensus set after the loop (below), from the
+    // RANSAC model: the engine's own final refinement would only repeat it.
+    if (roParams.refine)
+        opt.refine = false;
     detail::checkFloatOutput(R, "R");
     detail::checkFloatOutput(t, "t");
     detail::checkIndexOutput(inliers, "inliers");

@@ -271,9 +271,11 @@ log((1 - delta) / (1 - epsilon)) for a point outside the threshold and by log(de
 one within; the model is rejected when it exceeds log(A), A = kSprtThreshold. Both shares are
 estimated as the loop runs:
  - epsilon: the inlier share of the best model once it has the stopping support m* (a lower bound
-   of the share of the model sought); before that, the least share the loop can find with its
-   confidence within maxIterations draws, w0 = (1 - (1 - p)^(1/maxIterations))^(1/s) (a model with
-   fewer inliers is beyond the cap anyway). A lower epsilon only makes rejection rarer;
+   of the share of the model sought); before that, the least share at which maxIterations draws
+   find an outlier-free sample with probability 1/2, w0 = (1 - 2^(-1/maxIterations))^(1/s) (a
+   model with fewer inliers is mostly beyond the cap anyway; w0 = 0.041 for s = 3 and 10,000
+   draws; with the share reachable at confidence p, 0.088, the models of 95 % outlier scenes were
+   rejected too often). A lower epsilon only makes rejection rarer;
  - delta: the share of consistent points among the points evaluated of the rejected models, from
    a prior of 0.01 with the weight of 100 points.
 The test is off (every point scored) while epsilon <= 2 delta: it would reject nothing useful. */
@@ -309,10 +311,11 @@ private:
     }
 };
 
-//! The least inlier share the loop can find with confidence p in maxIterations draws of s.
+//! The least inlier share at which maxIterations draws of s find an outlier-free sample with
+//! probability 1/2.
 inline double reachableShare(const RansacOptions& opt, int sampleSize)
 {
-    const double P = -std::expm1(std::log1p(-opt.confidence) / opt.maxIterations);
+    const double P = -std::expm1(std::log(0.5) / opt.maxIterations);
     return std::pow(P, 1.0 / sampleSize);
 }
 

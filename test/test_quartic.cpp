@@ -1,7 +1,8 @@
 // This file is part of the resection module tests.
 // The positive real roots of eq. 21's quartic (core::positiveQuarticRoots): quartics built from
 // known roots, including the cases where Ferrari's formulas lose roots (double and clustered
-// roots, a vanishing leading or trailing coefficient, large coefficient ratios).
+// roots, a vanishing leading or trailing coefficient, large coefficient ratios); and its near-roots
+// (core::positiveQuarticNearRoots), the extrema left by nearly real complex pairs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -162,3 +163,61 @@ TEST(PositiveQuarticRoots, DegenerateInput)
 }
 
 }  // namespace
+
+// ---- near-roots (positiveQuarticNearRoots): the real parts of nearly real complex pairs --------
+
+std::vector<double> nearRootsOf(const std::vector<double>& c)
+{
+    double near[3];
+    const int n = cv::resection::core::positiveQuarticNearRoots(c.data(), near);
+    return std::vector<double>(near, near + n);
+}
+
+TEST(PositiveQuarticNearRoots, AComplexPairNearTheRealAxisGivesItsRealPart)
+{
+    // (x - 3)(x - 5)((x - re)^2 + im^2): the extremum next to re lies within O(im^2) of it (here
+    // 2.4 im^2: the quartic is solved in 1/x, whose extremum differs), and so does the pair's real
+    // part of the factorisation (the same point when they agree to 1e-6); the real roots 3 and 5
+    // are not near-roots.
+    for (double im : {1e-1, 1e-3, 1e-5})
+        for (double lead : {1.0, -2.5, 1e-6})
+        {
+            const std::vector<double> near = nearRootsOf(fromRoots(lead, {3.0, 5.0}, {{1.0, im}}));
+            ASSERT_GE(near.size(), 1u) << "im " << im << " lead " << lead;
+            ASSERT_LE(near.size(), 2u) << "im " << im << " lead " << lead;
+            for (double x : near)
+                EXPECT_NEAR(x, 1.0, 3.0 * im * im + 1e-9) << "im " << im;
+        }
+    // Two pairs, no real root; in the inverted variable too (|c0| < |c4|): every near-root near
+    // one of the pairs, each pair found.
+    auto check = [](const std::vector<double>& near, const std::vector<double>& centres,
+                    double tol) {
+        for (double x : near)
+        {
+            double d = 1e300;
+            for (double c : centres)
+                d = std::min(d, std::abs(x - c) / c);
+            EXPECT_LE(d, tol) << x;
+        }
+        for (double c : centres)
+            EXPECT_TRUE(std::any_of(near.begin(), near.end(), [&](double x) {
+                return std::abs(x - c) <= tol * c;
+            })) << c;
+    };
+    check(nearRootsOf(fromRoots(1.0, {}, {{0.5, 1e-3}, {4.0, 1e-2}})), {0.5, 4.0}, 1e-3);
+    check(nearRootsOf(fromRoots(1e-3, {}, {{20.0, 0.1}, {40.0, 0.5}})), {20.0, 40.0}, 5e-3);
+    // A pair right next to a real root leaves no extremum: its real part is still reported.
+    check(nearRootsOf(fromRoots(1.0, {1.0, 6.0}, {{1.001, 0.01}})), {1.001}, 1e-3);
+}
+
+TEST(PositiveQuarticNearRoots, RealRootsAndNegativePairsAreNotNearRoots)
+{
+    // Four real roots (the extrema between them cross zero), a real double root (touches zero: a
+    // root, not a near-root), a pair with a negative real part.
+    EXPECT_TRUE(nearRootsOf(fromRoots(1.0, {0.5, 1.0, 2.0, 3.0}, {})).empty());
+    EXPECT_TRUE(nearRootsOf(fromRoots(1.0, {1.0, 1.0, 2.0, 3.0}, {})).empty());
+    EXPECT_TRUE(nearRootsOf(fromRoots(1.0, {2.0, 3.0}, {{-1.0, 1e-3}})).empty());
+    const double zero[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    double out[3];
+    EXPECT_EQ(cv::resection::core::positiveQuarticNearRoots(zero, out), 0);
+}

@@ -227,7 +227,104 @@ bool ferrariRoots(const double* m, double* x, int& count)
     return true;
 }
 
+// The variable of the solve: x, or w = 1/x when |c[0]| < |c[4]| (the leading coefficient is the
+// larger end coefficient, so a vanishing N1 never divides). Writes the monic p (p[0] = 1) and
+// returns false for a polynomial without a degree-4 term in either variable or non-finite input.
+bool monicQuartic(const double c[5], double p[5], bool& inverted)
+{
+    inverted = std::abs(c[0]) < std::abs(c[4]);
+    const double lead = inverted ? c[4] : c[0];
+    if (lead == 0.0)
+        return false;
+    for (int i = 0; i < 5; ++i)
+        p[i] = (inverted ? c[4 - i] : c[i]) / lead;
+    return std::isfinite(p[1] + p[2] + p[3] + p[4]);
+}
+
+// Real parts of the complex pairs of the monic quartic m (m[0] = 1), from the factorisation of
+// ferrariRoots() (eqs. A2-A14) when its backward error is at the rounding level; positive ones
+// only. Returns their number (0 to 2).
+int complexPairCentres(const double* m, double* centres)
+{
+    const double a = m[1], b = m[2], c = m[3], d = m[4];
+    const double a2 = a * a;
+    const double p = b - 0.375 * a2;
+    const double q = c - 0.5 * a * b + 0.125 * a2 * a;
+    const double r = d - 0.25 * a * c + 0.0625 * a2 * b - 3.0 * a2 * a2 / 256.0;
+    const double s = largestCubicRoot(p, 0.25 * p * p - r, -0.125 * q * q);
+    if (!(s > 0.0) || !std::isfinite(s))
+        return 0;
+    const double w = std::sqrt(2.0 * s), h = 0.5 * q / w;
+    const double factors[2][2] = {{-w, 0.5 * p + s + h}, {w, 0.5 * p + s - h}};
+    const double e4 = std::abs(factors[0][1] * factors[1][1] - r) /
+                      (std::abs(factors[0][1] * factors[1][1]) + std::abs(r) + 1e-300);
+    if (!(e4 <= 1e-8))
+        return 0;
+    int count = 0;
+    for (const auto& f : factors)
+        if (f[0] * f[0] - 4.0 * f[1] < 0.0 && -0.5 * f[0] - 0.25 * a > 0.0)
+            centres[count++] = -0.5 * f[0] - 0.25 * a;
+    return count;
+}
+
 }  // namespace
+
+int positiveQuarticNearRoots(const double c[5], double nearRoots[4])
+{
+    double m[5];
+    bool inverted = false;
+    if (!monicQuartic(c, m, inverted))
+        return 0;
+    double bound = 0.0;
+    for (int i = 1; i <= 4; ++i)
+        bound = std::max(bound, std::abs(m[i]));
+    const double hi = 1.0 + bound;  // Cauchy's bound (also bounds the extrema: Gauss-Lucas)
+    // Critical points: the roots of the derivative 4 x^3 + 3 m1 x^2 + 2 m2 x + m3 in (0, hi).
+    const double dc[4] = {4.0, 3.0 * m[1], 2.0 * m[2], m[3]};
+    double points[5];
+    points[0] = 0.0;
+    const int ncrit = rootsInInterval(dc, 3, 0.0, hi, points + 1);
+    points[ncrit + 1] = hi;
+    double values[5];
+    for (int i = 0; i < ncrit + 2; ++i)
+    {
+        double df;
+        evaluate(m, 4, points[i], values[i], df);
+    }
+    int count = 0;
+    for (int i = 1; i <= ncrit; ++i)
+    {
+        const double f = values[i];
+        // A local minimum of |f| with no root on either side (the monotone pieces up to the next
+        // critical points keep the sign), not one that touches zero (positiveQuarticRoots()
+        // reports those as double roots).
+        const bool sameSign = (f > 0.0 && values[i - 1] > 0.0 && values[i + 1] > 0.0) ||
+                              (f < 0.0 && values[i - 1] < 0.0 && values[i + 1] < 0.0);
+        if (sameSign && std::abs(f) <= std::abs(values[i - 1]) &&
+            std::abs(f) <= std::abs(values[i + 1]) &&
+            std::abs(f) > 1e-12 * magnitude(m, 4, points[i]))
+            nearRoots[count++] = points[i];
+    }
+    // The real parts of the complex pairs: a pair next to a real root (or to another pair) leaves
+    // no extremum of its own, and its real part is the only trace of it. Kept unless an extremum
+    // already lies within 1e-6 (relative) of it.
+    double centres[2];
+    const int ncentres = complexPairCentres(m, centres);
+    for (int k = 0; k < ncentres; ++k)
+    {
+        bool near = false;
+        for (int i = 0; i < count; ++i)
+            near = near || std::abs(nearRoots[i] - centres[k]) <= 1e-6 * (1.0 + centres[k]);
+        if (!near)
+            nearRoots[count++] = centres[k];
+    }
+    std::sort(nearRoots, nearRoots + count);
+    for (int i = 0; i < count; ++i)
+        nearRoots[i] = inverted ? 1.0 / nearRoots[i] : nearRoots[i];
+    if (inverted)
+        std::reverse(nearRoots, nearRoots + count);
+    return count;
+}
 
 int positiveQuarticRoots(const double c[5], double roots[4])
 {

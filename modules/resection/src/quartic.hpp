@@ -23,6 +23,19 @@ namespace core {
  *  @return the number of roots written to roots (0 to 4). */
 int positiveQuarticRoots(const double c[5], double roots[4]);
 
+/** Positive near-roots of the same quartic, ascending: where a pair of real roots has become a
+ *  complex pair (with noisy data, the two roots of eq. 21 near a double root). Two kinds:
+ *  the local minima of |f| that do not reach zero, i.e. critical points (roots of the derivative,
+ *  isolated as in positiveQuarticRoots()) whose neighbouring critical points (or the ends 0 and
+ *  Cauchy's bound) carry values of the same sign and larger magnitude, the value exceeding the
+ *  double-root tolerance of positiveQuarticRoots() (so a root it reports is never a near-root);
+ *  and the real parts of the complex pairs of Ferrari's factorisation (appendix, eqs. A2-A14),
+ *  for a pair next to a real root that leaves no extremum of its own. A real part within 1e-6 of
+ *  an extremum is not repeated. Same variable (x or 1/x) as positiveQuarticRoots(). A caller
+ *  decides how near is near enough (the P3P kernel by the misfit of the resulting pose).
+ *  @return the number of near-roots written (0 to 4). */
+int positiveQuarticNearRoots(const double c[5], double nearRoots[4]);
+
 }  // namespace core
 }  // namespace resection
 }  // namespace cv

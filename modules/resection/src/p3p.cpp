@@ -15,9 +15,18 @@ namespace cv {
 namespace resection {
 
 ExteriorOrientation::ExteriorOrientation()
-    : station(0, 0, 0), R(Matx33d::eye()), pope(1, 0, 0, 0), n(0), fourthPointError(-1)
+    : station(0, 0, 0),
+      R(Matx33d::eye()),
+      pope(1, 0, 0, 0),
+      n(0),
+      fourthPointError(-1),
+      conditioning(-1),
+      approximate(false),
+      rayError(0)
 {
 }
+
+P3PParams::P3PParams() : approximate(false), maxRayError(0.004) {}
 
 namespace {
 
@@ -25,8 +34,8 @@ namespace {
 // detail::pointFrame (the resection is similarity-invariant: any magnitude solves alike); the
 // solutions' stations are mapped back to object coordinates. With `pope`, each solution also gets
 // the Pope parameters of the paper's rotation (eqs. 46-55), and its R becomes their matrix (eq. 38).
-void solveKernel(const Vec3d* X, const Vec3d* rays, std::vector<core::P3PSolution>& solutions,
-                 std::vector<Vec4d>* pope)
+void solveKernel(const Vec3d* X, const Vec3d* rays, const P3PParams& params,
+                 std::vector<core::P3PSolution>& solutions, std::vector<Vec4d>* pope)
 {
     Vec3d centre;
     double scale = 1.0;
@@ -39,7 +48,10 @@ void solveKernel(const Vec3d* X, const Vec3d* rays, std::vector<core::P3PSolutio
         bearings.col(k) = Eigen::Vector3d(rays[k][0], rays[k][1], rays[k][2]);
     }
     solutions.reserve(4);
-    core::solveP3PZengWang(objectPoints, bearings, solutions);
+    if (params.approximate)
+        core::solveP3PZengWangApproximate(objectPoints, bearings, params.maxRayError, solutions);
+    else
+        core::solveP3PZengWang(objectPoints, bearings, solutions);
     if (pope)
         pope->clear();
     for (core::P3PSolution& s : solutions)
@@ -94,12 +106,43 @@ int readControlPoints(InputArray objectPoints, InputArray imagePoints, Vec3d* X,
     return n;
 }
 
-}  // namespace
-
-int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double principalDistance,
-                   std::vector<ExteriorOrientation>& solutions)
+void checkParams(const P3PParams& params)
 {
-    CV_INSTRUMENT_REGION();
+    if (!(params.maxRayError > 0.0 && params.maxRayError <= 0.5 * CV_PI))
+        CV_Error(
+            Error::StsOutOfRange,
+            format("params.maxRayError must lie in (0, pi/2] radians, got %g", params.maxRayError));
+}
+
+// Throws unless a needed output can hold the CV_8U flags (checked before any work).
+void checkFlagOutput(OutputArray out, const char* name)
+{
+    if (out.needed() && out.fixedType() && out.depth() != CV_8U)
+        CV_Error(Error::StsUnsupportedFormat,
+                 format("%s: the output must be CV_8U, got depth %d", name, out.depth()));
+}
+
+// Writes the flags as an Nx1 CV_8U array (empty for none), if needed.
+void writeFlags(OutputArray out, const std::vector<uchar>& flags)
+{
+    if (!out.needed())
+        return;
+    if (flags.empty())
+    {
+        detail::clearOutput(out);
+        return;
+    }
+    out.create(static_cast<int>(flags.size()), 1, CV_8U);
+    Mat m = out.getMat();
+    for (size_t i = 0; i < flags.size(); ++i)
+        m.at<uchar>(static_cast<int>(i)) = flags[i];
+}
+
+int spaceResectionImpl(InputArray objectPoints, InputArray imageCoordinates,
+                       double principalDistance, const P3PParams& params,
+                       std::vector<ExteriorOrientation>& solutions)
+{
+    checkParams(params);
     detail::checkFocal(principalDistance, "spaceResection: principalDistance");
     Vec3d X[4];
     Vec2d x[4];
@@ -113,7 +156,7 @@ int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double 
 
     std::vector<core::P3PSolution> kernel;
     std::vector<Vec4d> pope;
-    solveKernel(X, rays, kernel, &pope);
+    solveKernel(X, rays, params, kernel, &pope);
     std::vector<double> errors(kernel.size(), -1.0);
     if (n == 4)
         for (size_t i = 0; i < kernel.size(); ++i)
@@ -132,20 +175,26 @@ int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double 
         eo.pope = pope[i];
         eo.n = s.n;
         eo.fourthPointError = errors[i];
+        eo.conditioning = s.conditioning;
+        eo.approximate = s.approximate;
+        eo.rayError = s.rayError;
         solutions.push_back(eo);
     }
     return static_cast<int>(solutions.size());
 }
 
-int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
-             InputArray distCoeffs, OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs)
+int solveP3PImpl(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                 InputArray distCoeffs, const P3PParams& params, OutputArrayOfArrays rvecs,
+                 OutputArrayOfArrays tvecs, OutputArray conditioning, OutputArray approximate)
 {
-    CV_INSTRUMENT_REGION();
+    checkParams(params);
     Vec3d X[4];
     Vec2d x[4];
     const int n = readControlPoints(objectPoints, imagePoints, X, x);
     detail::checkFloatOutput(rvecs, "rvecs");
     detail::checkFloatOutput(tvecs, "tvecs");
+    detail::checkFloatOutput(conditioning, "conditioning");
+    checkFlagOutput(approximate, "approximate");
     const Matx33d K = detail::readCameraMatrix(cameraMatrix);
     const bool distorted = detail::readDistortion(distCoeffs);
     detail::normalisePixels(x[0].val, n, K, distCoeffs, distorted);
@@ -155,7 +204,7 @@ int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraM
     detail::checkRayTriple(rays, n, "imagePoints");
 
     std::vector<core::P3PSolution> kernel;
-    solveKernel(X, rays, kernel, nullptr);
+    solveKernel(X, rays, params, kernel, nullptr);
     std::vector<double> errors(kernel.size(), -1.0);
     if (n == 4)
         for (size_t i = 0; i < kernel.size(); ++i)
@@ -164,9 +213,13 @@ int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraM
 
     const int count = static_cast<int>(order.size());
     std::vector<Vec3d> r(count), t(count);
+    std::vector<double> cond(count);
+    std::vector<uchar> approx(count);
     for (int i = 0; i < count; ++i)
     {
         const core::P3PSolution& s = kernel[order[i]];
+        cond[i] = s.conditioning;
+        approx[i] = s.approximate ? 1 : 0;
         const Eigen::Vector3d rv = core::rotationVector(s.R);
         const Eigen::Vector3d tv = -(s.R * s.station);
         r[i] = Vec3d(rv.x(), rv.y(), rv.z());
@@ -174,7 +227,46 @@ int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraM
     }
     detail::writeVectors(rvecs, r.data(), count, "rvecs");
     detail::writeVectors(tvecs, t.data(), count, "tvecs");
+    if (conditioning.needed() && count > 0)
+        detail::writeMatrix(conditioning, cond.data(), count, 1, "conditioning");
+    else if (conditioning.needed())
+        detail::clearOutput(conditioning);
+    writeFlags(approximate, approx);
     return count;
+}
+
+}  // namespace
+
+int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double principalDistance,
+                   std::vector<ExteriorOrientation>& solutions)
+{
+    CV_INSTRUMENT_REGION();
+    return spaceResectionImpl(objectPoints, imageCoordinates, principalDistance, P3PParams(),
+                              solutions);
+}
+
+int spaceResection(InputArray objectPoints, InputArray imageCoordinates, double principalDistance,
+                   const P3PParams& params, std::vector<ExteriorOrientation>& solutions)
+{
+    CV_INSTRUMENT_REGION();
+    return spaceResectionImpl(objectPoints, imageCoordinates, principalDistance, params, solutions);
+}
+
+int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+             InputArray distCoeffs, OutputArrayOfArrays rvecs, OutputArrayOfArrays tvecs)
+{
+    CV_INSTRUMENT_REGION();
+    return solveP3PImpl(objectPoints, imagePoints, cameraMatrix, distCoeffs, P3PParams(), rvecs,
+                        tvecs, noArray(), noArray());
+}
+
+int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+             InputArray distCoeffs, const P3PParams& params, OutputArrayOfArrays rvecs,
+             OutputArrayOfArrays tvecs, OutputArray conditioning, OutputArray approximate)
+{
+    CV_INSTRUMENT_REGION();
+    return solveP3PImpl(objectPoints, imagePoints, cameraMatrix, distCoeffs, params, rvecs, tvecs,
+                        conditioning, approximate);
 }
 
 }  // namespace resection

@@ -5,9 +5,11 @@
 #include "zeng_wang_p3p_core.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "pope.hpp"
 #include "quartic.hpp"
@@ -37,6 +39,26 @@ struct CosineLaw
         f[0] = r[0] * r[0] - D1 * r[0] * r[1] + r[1] * r[1] - L3s;  // eq. 12
         f[1] = r[1] * r[1] - E1 * r[1] * r[2] + r[2] * r[2] - L1s;  // eq. 13
         f[2] = r[2] * r[2] - F1 * r[2] * r[0] + r[0] * r[0] - L2s;  // eq. 14
+    }
+
+    // Jacobian of eqs. 12-14 with respect to (R1, R2, R3): J = [j0 j1 0; 0 j2 j3; j4 0 j5].
+    void jacobian(const double* x, double* j) const
+    {
+        j[0] = 2 * x[0] - D1 * x[1], j[1] = 2 * x[1] - D1 * x[0];
+        j[2] = 2 * x[1] - E1 * x[2], j[3] = 2 * x[2] - E1 * x[1];
+        j[4] = 2 * x[0] - F1 * x[2], j[5] = 2 * x[2] - F1 * x[0];
+    }
+
+    // |det J| / (|J_1| |J_2| |J_3|) at r (P3PSolution::conditioning): scale-free, in [0, 1], zero
+    // where J is singular (the danger cylinder).
+    double conditioning(const double* r) const
+    {
+        double j[6];
+        jacobian(r, j);
+        const double det = j[0] * j[2] * j[5] + j[1] * j[3] * j[4];
+        const double rows =
+            (j[0] * j[0] + j[1] * j[1]) * (j[2] * j[2] + j[3] * j[3]) * (j[4] * j[4] + j[5] * j[5]);
+        return rows > 0.0 ? std::min(1.0, std::abs(det) / std::sqrt(rows)) : 0.0;
     }
 
     // Newton steps on eqs. 12-14 (Cramer's rule on the 3x3 Jacobian), each kept only if it
@@ -173,15 +195,22 @@ struct TriadAlignment
         Y.col(1) = r[2] * u.col(2) - y1;
         Y.col(2) = Y.col(0).cross(Y.col(1));
         R.noalias() = Y * inverse;
-        // Largest entry of R R^T - I (its six distinct entries).
+        // E = R R^T - I (symmetric); its largest entry is the orthogonality error.
+        Eigen::Matrix3d E;
         double error = 0.0;
         for (int i = 0; i < 3; ++i)
             for (int j = i; j < 3; ++j)
-                error = std::max(error, std::abs(R.row(i).dot(R.row(j)) - (i == j ? 1.0 : 0.0)));
+            {
+                E(i, j) = E(j, i) = R.row(i).dot(R.row(j)) - (i == j ? 1.0 : 0.0);
+                error = std::max(error, std::abs(E(i, j)));
+            }
         if (!(error <= 2e-6))
             return false;
-        if (error > 1e-14)
-            R = 1.5 * R - 0.5 * (R * R.transpose()) * R;  // one Newton-Schulz step onto SO(3)
+        // One Newton-Schulz step onto SO(3), R <- R - E R / 2, always: an orthogonality error e
+        // moves the centre -R^T t = R^T R S by e |S|, which at UTM-sized coordinates (|S| ~ 1e6,
+        // scene ~ 50) is ~1e-11 of the scene for e ~ 1e-15 (LargeCoordinates, 20,000 instances:
+        // station error median 2.3e-11 without the step, 2.0e-12 with it).
+        R -= 0.5 * (E * R);
         station = p1 - R.transpose() * y1;
         return true;
     }
@@ -368,39 +397,232 @@ int distancesOfRoot(const CosineLaw& law, double n, double scale, Distances* d, 
     return count;
 }
 
+// The kernel's state after the cosines and the quartic: the labelled input, eqs. 12-14, eq. 21.
+struct Problem
+{
+    LabelledPoints in;
+    CosineLaw law;
+    double scale = 0.0;  // sum of the squared sides
+    double N[5] = {};    // eq. 21
+};
+
+bool setUp(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings, Problem& p)
+{
+    if (!labelPoints(objectPoints, bearings, p.in, p.law))
+        return false;
+    p.scale = p.law.L1s + p.law.L2s + p.law.L3s;
+    distanceRatioQuartic(p.law, p.N);
+    return true;
+}
+
+// A solution of the distances r (the labelled order) with its pose, in the caller's labelling.
+P3PSolution makeSolution(const Problem& p, const double* r)
+{
+    P3PSolution sol;
+    for (int c = 0; c < 3; ++c)
+        sol.distances[p.in.perm[c]] = r[c];
+    sol.n = sol.distances[2] / sol.distances[0];
+    sol.conditioning = p.law.conditioning(r);
+    return sol;
+}
+
+// The exact solutions (steps 3-6): real roots of eq. 21, distances of eqs. 28-31 polished on
+// eqs. 12-14, duplicates merged, pose by triad alignment. Returns the number appended.
+int appendExactSolutions(const Problem& p, const TriadAlignment& triad,
+                         std::vector<P3PSolution>& solutions)
+{
+    double roots[4];
+    const int nroots = positiveQuarticRoots(p.N, roots);  // eq. 27 for n > 0
+    Distances found[8];
+    double residual[8];
+    int nfound = 0;
+    for (int k = 0; k < nroots; ++k)
+        nfound += distancesOfRoot(p.law, roots[k], p.scale, found + nfound, residual + nfound);
+    nfound = mergeDuplicates(found, residual, nfound, std::sqrt(p.scale));
+
+    const size_t first = solutions.size();
+    for (int k = 0; k < nfound; ++k)
+    {
+        const double* r = found[k].r;
+        P3PSolution sol = makeSolution(p, r);
+        if (triad.pose(r, p.in.u, sol.R, sol.station))
+            solutions.push_back(sol);
+    }
+    return static_cast<int>(solutions.size() - first);
+}
+
+// Starting distances of a near-root n: R1 and R3 by eqs. 28-29, R2 by eq. 30 (its discriminant
+// clamped at zero: the near-root satisfies eqs. 12-14 only approximately), the candidate that
+// fits eq. 13 better. False when eq. 28 has no real R1.
+bool startingDistances(const CosineLaw& law, double n, double* r)
+{
+    const double den = n * n - law.F1 * n + 1.0;
+    if (!(den > 0.0))
+        return false;
+    r[0] = std::sqrt(law.L2s / den);  // eq. 28
+    r[2] = n * r[0];                  // eq. 29
+    const double b = law.D1 * r[0], disc = std::max(0.0, b * b - 4.0 * (r[0] * r[0] - law.L3s));
+    const double t[2] = {0.5 * (b + std::sqrt(disc)), 0.5 * (b - std::sqrt(disc))};  // eq. 30
+    double fit[2];
+    for (int i = 0; i < 2; ++i)
+        fit[i] = std::abs(t[i] * (t[i] - law.E1 * r[2]) + r[2] * r[2] - law.L1s);  // eq. 13
+    r[1] = fit[0] <= fit[1] ? t[0] : t[1];
+    return r[1] > 0.0;
+}
+
+// Lower estimate of the ray misfit of distances r: a change d of the angle between rays i and j
+// changes eq. 12 (13, 14) by about 2 sin(theta) R_i R_j d, so |f| / (2 R_i R_j) bounds the angle
+// error of the pair from below, up to the factor sin(theta) <= 1 and a factor 2 over one ray.
+double misfitEstimate(const double* r, const double* f)
+{
+    return 0.5 * largest(std::abs(f[0]) / (r[0] * r[1]), std::abs(f[1]) / (r[1] * r[2]),
+                         std::abs(f[2]) / (r[2] * r[0]));
+}
+
+// Least squares on eqs. 12-14 by Levenberg-Marquardt (the minimum has a nonzero residual and a
+// singular Jacobian, where plain Newton diverges): steps solve (J^T J + lambda diag(J^T J)) d =
+// J^T f, kept only if they lower the sum of squares; stops when a step gains less than 1e-10 of
+// the cost, or gives up after 4 steps whose misfit estimate still exceeds 4 maxRayError (most
+// complex pairs lie far from the real axis). Returns false then, or if a distance turns
+// non-positive.
+bool leastSquaresDistances(const CosineLaw& law, double maxRayError, double* r)
+{
+    double f[3], cost;
+    law.residuals(r, f);
+    cost = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    double lambda = 1e-3;
+    for (int it = 0; it < 100 && cost > 0.0; ++it)
+    {
+        if (it >= 4 && !(misfitEstimate(r, f) <= 4.0 * maxRayError))
+            return false;
+        double j[6];
+        law.jacobian(r, j);
+        Eigen::Matrix3d J;
+        J << j[0], j[1], 0, 0, j[2], j[3], j[4], 0, j[5];
+        const Eigen::Vector3d g = J.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
+        Eigen::Matrix3d A = J.transpose() * J;
+        A.diagonal() *= 1.0 + lambda;
+        // A is symmetric positive definite (lambda > 0): its adjugate solves the 3x3 system.
+        const Eigen::Vector3d c0 = A.col(1).cross(A.col(2)), c1 = A.col(2).cross(A.col(0)),
+                              c2 = A.col(0).cross(A.col(1));
+        const double det = A.col(0).dot(c0);
+        if (!(det > 0.0) || !std::isfinite(det))
+            break;
+        const Eigen::Vector3d d = Eigen::Vector3d(c0.dot(g), c1.dot(g), c2.dot(g)) / det;
+        const double x[3] = {r[0] - d[0], r[1] - d[1], r[2] - d[2]};
+        double fx[3];
+        law.residuals(x, fx);
+        const double cx = fx[0] * fx[0] + fx[1] * fx[1] + fx[2] * fx[2];
+        if (!(cx < cost))
+        {
+            lambda *= 10.0;
+            if (lambda > 1e12)
+                break;
+            continue;
+        }
+        const bool converged = cost - cx <= 1e-10 * cost;
+        std::copy(x, x + 3, r);
+        std::copy(fx, fx + 3, f);
+        cost = cx;
+        lambda = std::max(1e-12, 0.1 * lambda);
+        if (converged)
+            break;
+    }
+    return r[0] > 0.0 && r[1] > 0.0 && r[2] > 0.0 && misfitEstimate(r, f) <= 4.0 * maxRayError;
+}
+
+// Pose of inconsistent distances (Kabsch): the rotation and station that bring the control points
+// P_k closest, in least squares, to the camera-frame points r_k u_k; its rayError is the largest
+// angle between u_k and R (P_k - S). False when a point lies behind the camera.
+bool procrustesPose(const Eigen::Matrix3d& P, const Eigen::Matrix3d& u, const double* r,
+                    P3PSolution& sol)
+{
+    Eigen::Matrix3d Y;
+    for (int k = 0; k < 3; ++k)
+        Y.col(k) = r[k] * u.col(k);
+    const Eigen::Vector3d pc = P.rowwise().mean(), yc = Y.rowwise().mean();
+    const Eigen::Matrix3d H = (P.colwise() - pc) * (Y.colwise() - yc).transpose();
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+    sol.R = svd.matrixV() * D * svd.matrixU().transpose();
+    sol.station = pc - sol.R.transpose() * yc;
+    sol.rayError = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+        const Eigen::Vector3d v = sol.R * (P.col(k) - sol.station);
+        if (!(v.dot(u.col(k)) > 0.0))
+            return false;
+        sol.rayError =
+            std::max(sol.rayError, std::atan2(v.cross(u.col(k)).norm(), v.dot(u.col(k))));
+    }
+    return std::isfinite(sol.rayError);
+}
+
+// Approximate solutions of the near-roots (solveP3PZengWangApproximate()), appended after the
+// exact ones, which start at solutions[first].
+void appendApproximateSolutions(const Problem& p, double maxRayError, size_t first,
+                                std::vector<P3PSolution>& solutions)
+{
+    double nearRoots[4];
+    const int nnear = positiveQuarticNearRoots(p.N, nearRoots);
+    // Two starts near one double root reach the same least-squares minimum only up to the slow
+    // convergence there (J singular): closer than 1e-3 of the scene size, they are one solution.
+    const double copy = 1e-3 * std::sqrt(p.scale);
+    for (int k = 0; k < nnear; ++k)
+    {
+        double r[3];
+        if (!startingDistances(p.law, nearRoots[k], r) ||
+            !leastSquaresDistances(p.law, maxRayError, r))
+            continue;
+        P3PSolution sol = makeSolution(p, r);
+        sol.approximate = true;
+        if (!procrustesPose(p.in.P, p.in.u, r, sol) || !(sol.rayError <= maxRayError))
+            continue;
+        size_t same = solutions.size();
+        for (size_t i = first; i < solutions.size() && same == solutions.size(); ++i)
+            if ((solutions[i].distances - sol.distances).cwiseAbs().maxCoeff() <= copy)
+                same = i;
+        if (same == solutions.size())
+            solutions.push_back(sol);
+        else if (solutions[same].approximate && sol.rayError < solutions[same].rayError)
+            solutions[same] = sol;  // of two copies the better fit; an exact one always wins
+    }
+    // At most four solutions: drop the approximate ones with the largest rayError first.
+    while (solutions.size() - first > 4)
+    {
+        size_t worst = solutions.size();
+        for (size_t i = first; i < solutions.size(); ++i)
+            if (solutions[i].approximate &&
+                (worst == solutions.size() || solutions[i].rayError > solutions[worst].rayError))
+                worst = i;
+        if (worst == solutions.size())
+            break;
+        solutions.erase(solutions.begin() + static_cast<std::ptrdiff_t>(worst));
+    }
+}
+
 }  // namespace
 
 int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
                      std::vector<P3PSolution>& solutions)
 {
-    LabelledPoints in;
-    CosineLaw law;
-    if (!labelPoints(objectPoints, bearings, in, law))
+    Problem p;
+    if (!setUp(objectPoints, bearings, p))
         return 0;
-    const double scale = law.L1s + law.L2s + law.L3s;
-    double N[5], roots[4];
-    distanceRatioQuartic(law, N);
-    const int nroots = positiveQuarticRoots(N, roots);  // eq. 27 for n > 0
-    Distances found[8];
-    double residual[8];
-    int nfound = 0;
-    for (int k = 0; k < nroots; ++k)
-        nfound += distancesOfRoot(law, roots[k], scale, found + nfound, residual + nfound);
-    nfound = mergeDuplicates(found, residual, nfound, std::sqrt(scale));
+    return appendExactSolutions(p, TriadAlignment(p.in.P), solutions);
+}
 
+int solveP3PZengWangApproximate(const Eigen::Matrix3d& objectPoints,
+                                const Eigen::Matrix3d& bearings, double maxRayError,
+                                std::vector<P3PSolution>& solutions)
+{
+    Problem p;
+    if (!setUp(objectPoints, bearings, p))
+        return 0;
     const size_t first = solutions.size();
-    const TriadAlignment triad(in.P);
-    for (int k = 0; k < nfound; ++k)
-    {
-        const double* r = found[k].r;
-        P3PSolution sol;
-        if (!triad.pose(r, in.u, sol.R, sol.station))
-            continue;
-        for (int c = 0; c < 3; ++c)
-            sol.distances[in.perm[c]] = r[c];  // in the caller's labelling
-        sol.n = sol.distances[2] / sol.distances[0];
-        solutions.push_back(sol);
-    }
+    appendExactSolutions(p, TriadAlignment(p.in.P), solutions);
+    appendApproximateSolutions(p, maxRayError, first, solutions);
     return static_cast<int>(solutions.size() - first);
 }
 

@@ -40,6 +40,42 @@ struct CV_EXPORTS_W_SIMPLE ExteriorOrientation
     fourth control point, in the units of the image coordinates; -1 when no fourth point was given;
     +infinity when the fourth point lies behind the camera for this solution. */
     CV_PROP_RW double fourthPointError;
+    /** Conditioning of the solution, scale-free in [0, 1]: |det J| / (|J_1| |J_2| |J_3|) for the
+    Jacobian J of eqs. 12-14 with respect to the distances (R1, R2, R3) at this solution, J_i its
+    rows. 1 for a well-conditioned resection; 0 on the danger cylinder (the station on the cylinder
+    through the three control points, normal to their plane), where two solutions merge; near it
+    the figure falls in proportion to the relative distance from the cylinder, and the errors of
+    the solution grow as its inverse. Approximate solutions sit at such a merger: ~0. -1 when the
+    orientation does not come from a resection (exteriorOrientationFromRvecTvec). */
+    CV_PROP_RW double conditioning;
+    /** True for an approximate solution (only returned when P3PParams::approximate asks for
+    them): image noise made a pair of roots of eq. 21 complex, and this pose is the least-squares
+    fit of eqs. 12-14 and of the three rays there (see doc/p3p.md); its rayError says how well. */
+    CV_PROP_RW bool approximate;
+    /** Approximate solutions: the largest angle (radians) between a measured ray of points 1-3 and
+    the ray of this pose to the control point. Exact solutions: 0 (they reproduce the rays to
+    rounding). */
+    CV_PROP_RW double rayError;
+};
+
+/** @brief Options of spaceResection() and solveP3P() beyond the exact solutions.
+
+With image noise, two solutions near a double root of eq. 21 (a station near the danger cylinder)
+can turn into a complex pair that the exact solver drops. With @ref approximate set, each such pair
+gives an approximate solution (least-squares distances of eqs. 12-14 and the best pose of the three
+points), returned after the exact ones and flagged ExteriorOrientation::approximate.
+*/
+struct CV_EXPORTS_W_SIMPLE P3PParams
+{
+    CV_WRAP P3PParams();
+
+    //! Also return approximate solutions (default false: exact solutions only).
+    CV_PROP_RW bool approximate;
+    /** Largest accepted ExteriorOrientation::rayError of an approximate solution, radians, in
+    (0, pi/2]; default 0.004 (3.2 px at f = 800 px: about three times the misfit of a 1-px
+    noise). Noise-free data can have a complex pair near the real axis too; a smaller value
+    returns fewer such near-fits. */
+    CV_PROP_RW double maxRayError;
 };
 
 /** @brief Closed-form space resection of Zeng & Wang (1992) in the photogrammetric form.
@@ -67,6 +103,23 @@ CV_EXPORTS_W int spaceResection(InputArray objectPoints, InputArray imageCoordin
                                 double principalDistance,
                                 CV_OUT std::vector<ExteriorOrientation>& solutions);
 
+/** @brief spaceResection() with options: the approximate solutions of noisy data on request.
+
+@param objectPoints as in spaceResection().
+@param imageCoordinates as in spaceResection().
+@param principalDistance as in spaceResection().
+@param params P3PParams; with P3PParams::approximate the approximate solutions follow the exact
+ones (with a fourth point all are sorted by its error together).
+@param solutions output: the solutions, each with its ExteriorOrientation::conditioning and
+ExteriorOrientation::approximate flag.
+@return the number of solutions (0 to 4).
+
+Throws as spaceResection(), and StsOutOfRange for P3PParams::maxRayError outside (0, pi/2].
+*/
+CV_EXPORTS_W int spaceResection(InputArray objectPoints, InputArray imageCoordinates,
+                                double principalDistance, const P3PParams& params,
+                                CV_OUT std::vector<ExteriorOrientation>& solutions);
+
 /** @brief Perspective-three-point pose by the Zeng-Wang closed form, with cv::solveP3P's interface.
 
 @param objectPoints 3 or 4 object points: Nx3 1-channel, 1xN/Nx1 3-channel,
@@ -88,6 +141,28 @@ fourth point, best first (Zeng & Wang's fourth-point check); none is dropped.
 CV_EXPORTS_W int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
                           InputArray distCoeffs, OutputArrayOfArrays rvecs,
                           OutputArrayOfArrays tvecs);
+
+/** @brief solveP3P() with options and the quality of every solution.
+
+@param objectPoints as in solveP3P().
+@param imagePoints as in solveP3P().
+@param cameraMatrix as in solveP3P().
+@param distCoeffs as in solveP3P().
+@param params P3PParams; with P3PParams::approximate the approximate solutions of noisy data are
+returned too (after the exact ones; with 4 points all are sorted by the fourth point's error).
+@param rvecs output rotation vectors, one per solution.
+@param tvecs output translation vectors, one per solution.
+@param conditioning output Nx1 CV_64F: ExteriorOrientation::conditioning of each solution (0 on
+the danger cylinder, up to 1), e.g. for a RANSAC to rank or skip ill-conditioned samples.
+@param approximate output Nx1 CV_8U: 1 for an approximate solution, 0 for an exact one.
+@return the number of solutions (0 to 4).
+
+Throws as solveP3P(), and StsOutOfRange for P3PParams::maxRayError outside (0, pi/2].
+*/
+CV_EXPORTS_W int solveP3P(InputArray objectPoints, InputArray imagePoints, InputArray cameraMatrix,
+                          InputArray distCoeffs, const P3PParams& params, OutputArrayOfArrays rvecs,
+                          OutputArrayOfArrays tvecs, OutputArray conditioning,
+                          OutputArray approximate);
 
 /** @brief Pope rotation matrix of eq. 38 from the parameters (d, a, b, c).
 @param pope (d, a, b, c); need not be normalised (it is normalised first), must not be zero.

@@ -4,6 +4,8 @@
 //
 //  BM_Core_ZengWang           core::solveP3PZengWang: unit bearings precomputed, the output vector
 //                             reserved before the loop and cleared in it (no allocation).
+//  BM_Core_ZengWangApproximate core::solveP3PZengWangApproximate, the same way (the near-roots of
+//                             eq. 21 and their least-squares solutions on top of the exact ones).
 //  BM_Entry_ResectionSolveP3P cv::resection::solveP3P: std::vector<Point3d> / <Point2d> pixels,
 //                             Matx33d K, no distortion, std::vector<Mat> outputs declared outside
 //                             the loop (their buffers are reused, as for cv::solveP3P).
@@ -127,6 +129,23 @@ void BM_Core_ZengWang(benchmark::State& state)
     });
 }
 
+// The kernel with the approximate solutions (default P3PParams::maxRayError) on the same
+// noise-free instances: the cost of asking for them when there is nothing to recover.
+void BM_Core_ZengWangApproximate(benchmark::State& state)
+{
+    const Problems& p = problems();
+    std::vector<cv::resection::core::P3PSolution> solutions;
+    solutions.reserve(16);
+    const double maxRayError = cv::resection::P3PParams().maxRayError;
+    cycle(state, [&](size_t i) {
+        solutions.clear();
+        const int n = cv::resection::core::solveP3PZengWangApproximate(
+            p.objectPoints[i], p.bearings[i], maxRayError, solutions);
+        benchmark::DoNotOptimize(solutions.data());
+        return n;
+    });
+}
+
 // cv::resection::solveP3P (flags < 0) or cv::solveP3P(flags), the same inputs and outputs.
 void runSolveP3P(benchmark::State& state, int flags)
 {
@@ -160,6 +179,7 @@ void BM_Entry_SpaceResection(benchmark::State& state)
 }
 
 BENCHMARK(BM_Core_ZengWang)->Unit(benchmark::kNanosecond);
+BENCHMARK(BM_Core_ZengWangApproximate)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Entry_ResectionSolveP3P)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_Entry_SpaceResection)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_OpenCV_SolveP3P_P3P)->Unit(benchmark::kNanosecond);

@@ -5,7 +5,8 @@
 // plots (perf/accuracy/plot_accuracy.py draws them). doc/accuracy.md defines every column; in short:
 //
 //  Solvers: cv::resection::solveP3P (the cv:: entry: pixels, K, std::vector<Mat> outputs), the
-//  kernel core::solveP3PZengWang (unit bearings), cv::solveP3P SOLVEPNP_P3P and SOLVEPNP_AP3P
+//  kernel core::solveP3PZengWang (unit bearings), the kernel with the approximate solutions of
+//  noisy data (core::solveP3PZengWangApproximate, default P3PParams::maxRayError), cv::solveP3P SOLVEPNP_P3P and SOLVEPNP_AP3P
 //  (pixels, K), OpenGV p3p_kneip and p3p_gao (unit bearings, adapter built outside the timing).
 //
 //  Sets: General at each noise level (default 0, 0.5, 1 px; i.i.d. Gaussian on u and v of all four
@@ -184,6 +185,23 @@ std::vector<SolverDef> solvers()
                  [](const Input& in, Raw& raw, Workspace& w) {
                      w.solutions.clear();
                      cv::resection::core::solveP3PZengWang(in.X3, in.B3, w.solutions);
+                     raw.count = static_cast<int>(w.solutions.size());
+                     const int n = std::min(raw.count, kMaxPoses);
+                     for (int k = 0; k < n; ++k)
+                     {
+                         const auto& sol = w.solutions[static_cast<size_t>(k)];
+                         for (int r = 0; r < 3; ++r)
+                             for (int c = 0; c < 3; ++c)
+                                 raw.v[k][3 * r + c] = sol.R(r, c);
+                         for (int i = 0; i < 3; ++i)
+                             raw.v[k][9 + i] = sol.station[i];
+                     }
+                 }});
+    s.push_back({"resection core + approx", "resection_core_approx", Decode::RStation,
+                 [](const Input& in, Raw& raw, Workspace& w) {
+                     w.solutions.clear();
+                     cv::resection::core::solveP3PZengWangApproximate(
+                         in.X3, in.B3, cv::resection::P3PParams().maxRayError, w.solutions);
                      raw.count = static_cast<int>(w.solutions.size());
                      const int n = std::min(raw.count, kMaxPoses);
                      for (int k = 0; k < n; ++k)

@@ -32,6 +32,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter  # noqa: E402
 SOLVERS = [
     ("resection_solveP3P", "cv::resection::solveP3P", "#1f77b4", "-"),
     ("resection_core", "resection core (kernel)", "#17becf", "--"),
+    ("resection_core_approx", "resection core + approximate", "#8c564b", "-"),
     ("cv_P3P", "cv::solveP3P P3P", "#d62728", "-"),
     ("cv_AP3P", "cv::solveP3P AP3P", "#ff7f0e", "-."),
     ("opengv_kneip", "OpenGV p3p_kneip", "#2ca02c", "-"),

@@ -107,6 +107,9 @@ rs::ExteriorOrientation readExteriorOrientation(const cv::FileNode& node)
     eo.pope = readVec<4>(node["pope"]);
     eo.n = readReal(node["n"]);
     eo.fourthPointError = readReal(node["fourthPointError"]);
+    eo.conditioning = readReal(node["conditioning"], eo.conditioning);
+    eo.approximate = readInt(node["approximate"], eo.approximate ? 1 : 0) != 0;
+    eo.rayError = readReal(node["rayError"], eo.rayError);
     return eo;
 }
 
@@ -223,6 +226,8 @@ void writeExteriorOrientation(cv::FileStorage& fs, const std::string& name,
     writeMatx(fs, "R", eo.R);
     writeMatx(fs, "pope", eo.pope);
     fs << "n" << eo.n << "fourthPointError" << eo.fourthPointError;
+    fs << "conditioning" << eo.conditioning << "approximate" << (eo.approximate ? 1 : 0)
+       << "rayError" << eo.rayError;
     fs << "}";
 }
 

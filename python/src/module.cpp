@@ -352,23 +352,50 @@ ImplMap functionImpls()
     addBundleImpls(f);      // bundle.hpp
 
     // p3p.hpp
-    f["spaceResection"] = {[](Call& c) {
-        cv::Mat obj = c.in("objectPoints"), img = c.in("imageCoordinates");
-        double pd = c.dbl("principalDistance");
-        std::vector<rs::ExteriorOrientation> sol;
-        int r = callCv([&] { return rs::spaceResection(obj, img, pd, sol); });
-        c.set("retval", py::int_(r));
-        c.set("solutions", structsToTuple(sol));
-    }};
-    f["solveP3P"] = {[](Call& c) {
-        cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
-                d = c.in("distCoeffs");
-        OutMats rvecs = c.outs("rvecs"), tvecs = c.outs("tvecs");
-        int r = callCv([&] { return rs::solveP3P(obj, img, K, d, rvecs.mats, tvecs.mats); });
-        c.set("retval", py::int_(r));
-        RS_SET_OUT(c, rvecs);
-        RS_SET_OUT(c, tvecs);
-    }};
+    f["spaceResection"] = {
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imageCoordinates");
+            double pd = c.dbl("principalDistance");
+            std::vector<rs::ExteriorOrientation> sol;
+            int r = callCv([&] { return rs::spaceResection(obj, img, pd, sol); });
+            c.set("retval", py::int_(r));
+            c.set("solutions", structsToTuple(sol));
+        },
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imageCoordinates");
+            double pd = c.dbl("principalDistance");
+            auto params = c.obj<rs::P3PParams>("params", "cv::resection::P3PParams");
+            std::vector<rs::ExteriorOrientation> sol;
+            int r = callCv([&] { return rs::spaceResection(obj, img, pd, params, sol); });
+            c.set("retval", py::int_(r));
+            c.set("solutions", structsToTuple(sol));
+        }};
+    f["solveP3P"] = {
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                    d = c.in("distCoeffs");
+            OutMats rvecs = c.outs("rvecs"), tvecs = c.outs("tvecs");
+            int r = callCv([&] { return rs::solveP3P(obj, img, K, d, rvecs.mats, tvecs.mats); });
+            c.set("retval", py::int_(r));
+            RS_SET_OUT(c, rvecs);
+            RS_SET_OUT(c, tvecs);
+        },
+        [](Call& c) {
+            cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
+                    d = c.in("distCoeffs");
+            auto params = c.obj<rs::P3PParams>("params", "cv::resection::P3PParams");
+            OutMats rvecs = c.outs("rvecs"), tvecs = c.outs("tvecs");
+            OutMat conditioning = c.out("conditioning"), approximate = c.out("approximate");
+            int r = callCv([&] {
+                return rs::solveP3P(obj, img, K, d, params, rvecs.mats, tvecs.mats,
+                                    conditioning.mat, approximate.mat);
+            });
+            c.set("retval", py::int_(r));
+            RS_SET_OUT(c, rvecs);
+            RS_SET_OUT(c, tvecs);
+            RS_SET_OUT(c, conditioning);
+            RS_SET_OUT(c, approximate);
+        }};
     f["popeToRotationMatrix"] = {[](Call& c) {
         cv::Matx<double, 4, 1> p = toMatx(c.arg("pope"), "pope", cv::Matx<double, 4, 1>());
         cv::Vec4d pope(p.val);
@@ -662,7 +689,16 @@ PYBIND11_MODULE(_resection, m)
         .vec("pope", &rs::ExteriorOrientation::pope)
         .dbl("n", &rs::ExteriorOrientation::n)
         .dbl("fourthPointError", &rs::ExteriorOrientation::fourthPointError)
+        .dbl("conditioning", &rs::ExteriorOrientation::conditioning)
+        .boolean("approximate", &rs::ExteriorOrientation::approximate)
+        .dbl("rayError", &rs::ExteriorOrientation::rayError)
         .finish("ExteriorOrientation");
+
+    py::class_<rs::P3PParams> p3pp(m, "P3PParams");
+    bindStruct(m, p3pp, "P3PParams")
+        .boolean("approximate", &rs::P3PParams::approximate)
+        .dbl("maxRayError", &rs::P3PParams::maxRayError)
+        .finish("P3PParams");
 
     py::class_<rs::RansacParams> rp(m, "RansacParams");
     bindStruct(m, rp, "RansacParams")
@@ -874,7 +910,7 @@ PYBIND11_MODULE(_resection, m)
         .dbl("seconds", &rs::BundleReport::seconds)
         .finish("BundleReport");
 
-    if (std::size(kApiStructs) != 15)
+    if (std::size(kApiStructs) != 16)
         throw std::logic_error("resection: the headers declare structs the bindings do not wrap");
 
     // functions: every one of the headers must have an implementation per overload

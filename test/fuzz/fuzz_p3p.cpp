@@ -23,6 +23,23 @@ std::vector<r::ExteriorOrientation> junkSolutions(Tape& t)
     return v;
 }
 
+//! P3PParams for the overloads that take them (half of the calls), a documented-bad maxRayError in
+//! some; nullptr for the plain overload.
+const r::P3PParams* pickP3PParams(Tape& t, Call& c, r::P3PParams& params)
+{
+    if (t.choose(2, 1) == 0)
+        return nullptr;
+    static const double rayErrors[8] = {4e-3, 1e-6, 0.1, 1.5, 0.0, -1e-3, 2.0, NAN};
+    const int pick = t.choose(8, 4);
+    params.approximate = t.choose(2, 1) == 1;
+    params.maxRayError = rayErrors[pick];
+    c.note("params approximate=" + std::to_string(params.approximate) +
+           " maxRayError=" + num(params.maxRayError));
+    if (!(params.maxRayError > 0.0 && params.maxRayError <= kPi / 2))
+        c.bad(BAD_PARAM, "params.maxRayError");
+    return &params;
+}
+
 }  // namespace
 
 void fuzzSpaceResection(Tape& t, Call& c)
@@ -47,10 +64,16 @@ void fuzzSpaceResection(Tape& t, Call& c)
     else if (s.exactCollinear && obj == s.objectCoords())
         c.bad(BAD_DEGENERATE, "collinear points");
     std::vector<r::ExteriorOrientation> solutions = junkSolutions(t);
+    r::P3PParams params;
+    const r::P3PParams* withParams = pickP3PParams(t, c, params);
     int ret = -1;
-    if (!c.run([&] { ret = r::spaceResection(o.in(), im.in(), f, solutions); }))
+    if (!c.run([&] {
+            ret = withParams ? r::spaceResection(o.in(), im.in(), f, *withParams, solutions)
+                             : r::spaceResection(o.in(), im.in(), f, solutions);
+        }))
         return;
-    c.expectRejected(kBadInputs | BAD_COUNT | BAD_MISMATCH | BAD_FOCAL | BAD_DEGENERATE);
+    c.expectRejected(kBadInputs | BAD_COUNT | BAD_MISMATCH | BAD_FOCAL | BAD_DEGENERATE |
+                     BAD_PARAM);
     c.contract(ret >= 0 && ret <= 4 && ret == static_cast<int>(solutions.size()),
                "returned " + std::to_string(ret) + " with " + std::to_string(solutions.size()) +
                    " solutions");
@@ -71,12 +94,31 @@ void fuzzSolveP3P(Tape& t, Call& c)
     classifyCounts(c, o, im, 3, 4);
     markSlopes(c, im, k, dist, "imagePoints");
     OutputArg rvecs(t, c, "rvecs", 3, 1, false, true), tvecs(t, c, "tvecs", 3, 1, false, true);
+    r::P3PParams params;
+    const r::P3PParams* withParams = pickP3PParams(t, c, params);
+    cv::Mat conditioning, approximate;
     int ret = -1;
     if (!c.run([&] {
-            ret = r::solveP3P(o.in(), im.in(), k.in(), dist.in(), rvecs.out(), tvecs.out());
+            ret = withParams
+                      ? r::solveP3P(o.in(), im.in(), k.in(), dist.in(), *withParams, rvecs.out(),
+                                    tvecs.out(), conditioning, approximate)
+                      : r::solveP3P(o.in(), im.in(), k.in(), dist.in(), rvecs.out(), tvecs.out());
         }))
         return;
     c.contract(ret >= 0 && ret <= 4, "returned " + std::to_string(ret) + " solutions");
+    if (withParams)
+    {
+        c.contract(static_cast<int>(conditioning.total()) == ret &&
+                       static_cast<int>(approximate.total()) == ret,
+                   "conditioning/approximate hold " + std::to_string(conditioning.total()) + "/" +
+                       std::to_string(approximate.total()) + " values for " + std::to_string(ret) +
+                       " solutions");
+        for (int i = 0; i < static_cast<int>(conditioning.total()) && i < ret; ++i)
+        {
+            const double q = conditioning.at<double>(i);
+            c.contract(q >= 0.0 && q <= 1.0, "conditioning[" + std::to_string(i) + "] = " + num(q));
+        }
+    }
     for (OutputArg* out : {&rvecs, &tvecs})
     {
         const std::vector<cv::Mat> arrays = out->check(c, true);

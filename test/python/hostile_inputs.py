@@ -215,9 +215,11 @@ def _valid_calls():
         return dict(knownPoints=c.tw.known)
     return {
         "spaceResection": lambda c: dict(objectPoints=c.p4.X, imageCoordinates=c.xy4,
-                                         principalDistance=c.f4),
+                                         principalDistance=c.f4,
+                                         params=c.struct("P3PParams", approximate=True)),
         "solveP3P": lambda c: dict(objectPoints=c.p3.X, imagePoints=c.p3.uv, cameraMatrix=c.p3.K,
-                                   distCoeffs=c.dist),
+                                   distCoeffs=c.dist,
+                                   params=c.struct("P3PParams", approximate=True)),
         "popeToRotationMatrix": lambda c: dict(pope=np.array([0.5, 0.5, -0.5, 0.5])),
         "rotationMatrixToPope": lambda c: dict(R=c.p4.R),
         "exteriorOrientationToRvecTvec": lambda c: dict(eo=c.eo1),

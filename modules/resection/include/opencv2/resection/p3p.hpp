@@ -81,10 +81,11 @@ struct CV_EXPORTS_W_SIMPLE P3PParams
 /** @brief Closed-form space resection of Zeng & Wang (1992) in the photogrammetric form.
 
 Solves eqs. 8-14 for the distances from the exposure station to the three control points through
-the quartic in n = R3/R1 (eq. 21), intersects three spheres for the station (eqs. 32-37, the
-mixed-product test T selecting the side), and recovers the rotation from the Pope-Hinsken rotation
-axis (eqs. 46-55). With a fourth point, the solutions are checked against it and sorted by its
-image error, best first (the paper's fourth-point selection).
+the quartic in n = R3/R1 (eq. 21). The station follows from the distances by aligning the triad of
+the control points with that of the rays (the solution of the sphere equations 32-37, on the side
+the rays are seen from, without the mixed-product test), and the rotation is the Pope matrix of
+the Pope-Hinsken rotation axis (eqs. 46-55). With a fourth point, the solutions are checked
+against it and sorted by its image error, best first (the paper's fourth-point selection).
 
 @param objectPoints 3 or 4 control points in object coordinates: Nx3 1-channel, 1xN/Nx1 3-channel,
 or std::vector<Point3d> / std::vector<Point3f>; CV_32F or CV_64F.

@@ -168,7 +168,7 @@ TEST(PositiveQuarticRoots, DegenerateInput)
 
 std::vector<double> nearRootsOf(const std::vector<double>& c)
 {
-    double near[3];
+    double near[4];  // the documented capacity
     const int n = cv::resection::core::positiveQuarticNearRoots(c.data(), near);
     return std::vector<double>(near, near + n);
 }

@@ -302,7 +302,7 @@ int positiveQuarticNearRoots(const double c[5], double nearRoots[4])
                               (f < 0.0 && values[i - 1] < 0.0 && values[i + 1] < 0.0);
         if (sameSign && std::abs(f) <= std::abs(values[i - 1]) &&
             std::abs(f) <= std::abs(values[i + 1]) &&
-            std::abs(f) > 1e-12 * magnitude(m, 4, points[i]))
+            std::abs(f) > 1e-12 * magnitude(m, 4, points[i]) && count < 4)
             nearRoots[count++] = points[i];
     }
     // The real parts of the complex pairs: a pair next to a real root (or to another pair) leaves
@@ -315,7 +315,7 @@ int positiveQuarticNearRoots(const double c[5], double nearRoots[4])
         bool near = false;
         for (int i = 0; i < count; ++i)
             near = near || std::abs(nearRoots[i] - centres[k]) <= 1e-6 * (1.0 + centres[k]);
-        if (!near)
+        if (!near && count < 4)  // at most four, as documented (the output holds four)
             nearRoots[count++] = centres[k];
     }
     std::sort(nearRoots, nearRoots + count);

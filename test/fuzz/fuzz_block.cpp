@@ -356,13 +356,16 @@ void pickOptions(Tape& t, Call& c, BlockCase& b)
     c.note("options:" + std::to_string(choice) + "/" + std::to_string(sub));
     if (choice >= 6)
         b.clean = false;
+    // The photographs as orientBlock counts them: one per camera when there are several (a
+    // camera list of n + 1 adds a photograph without observations), else the n of the block.
+    const int photos = b.cameras.size() > 1 ? static_cast<int>(b.cameras.size()) : n;
     const bool pairBad = o.referencePair != cv::Vec2i(-1, -1) &&
                          (o.referencePair[0] < 0 || o.referencePair[1] < 0 ||
-                          o.referencePair[0] == o.referencePair[1] || o.referencePair[0] >= n ||
-                          o.referencePair[1] >= n);
+                          o.referencePair[0] == o.referencePair[1] ||
+                          o.referencePair[0] >= photos || o.referencePair[1] >= photos);
     bool orderBad = false;
     for (int j : o.order)
-        orderBad = orderBad || j < 0 || j >= n;
+        orderBad = orderBad || j < 0 || j >= photos;
     if (pairBad || orderBad || o.minCommonPoints < 8 || o.minModelPoints < 4 ||
         !(o.maxConvergenceDeg > 0 && o.maxConvergenceDeg < 180) || o.refinementRounds < 0 ||
         o.minIntersectionAngleDeg < 0)

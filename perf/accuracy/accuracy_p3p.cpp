@@ -164,6 +164,22 @@ void copyRvecTvec(const std::vector<cv::Mat>& rvecs, const std::vector<cv::Mat>&
     }
 }
 
+// The kernel's solutions as raw poses (R row-major, then the station), at most kMaxPoses.
+void rawFromKernel(const std::vector<cv::resection::core::P3PSolution>& solutions, Raw& raw)
+{
+    raw.count = static_cast<int>(solutions.size());
+    const int n = std::min(raw.count, kMaxPoses);
+    for (int k = 0; k < n; ++k)
+    {
+        const auto& sol = solutions[static_cast<size_t>(k)];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                raw.v[k][3 * r + c] = sol.R(r, c);
+        for (int i = 0; i < 3; ++i)
+            raw.v[k][9 + i] = sol.station[i];
+    }
+}
+
 std::vector<SolverDef> solvers()
 {
     std::vector<SolverDef> s;
@@ -185,34 +201,14 @@ std::vector<SolverDef> solvers()
                  [](const Input& in, Raw& raw, Workspace& w) {
                      w.solutions.clear();
                      cv::resection::core::solveP3PZengWang(in.X3, in.B3, w.solutions);
-                     raw.count = static_cast<int>(w.solutions.size());
-                     const int n = std::min(raw.count, kMaxPoses);
-                     for (int k = 0; k < n; ++k)
-                     {
-                         const auto& sol = w.solutions[static_cast<size_t>(k)];
-                         for (int r = 0; r < 3; ++r)
-                             for (int c = 0; c < 3; ++c)
-                                 raw.v[k][3 * r + c] = sol.R(r, c);
-                         for (int i = 0; i < 3; ++i)
-                             raw.v[k][9 + i] = sol.station[i];
-                     }
+                     rawFromKernel(w.solutions, raw);
                  }});
     s.push_back({"resection core + approx", "resection_core_approx", Decode::RStation,
                  [](const Input& in, Raw& raw, Workspace& w) {
                      w.solutions.clear();
                      cv::resection::core::solveP3PZengWangApproximate(
                          in.X3, in.B3, cv::resection::P3PParams().maxRayError, w.solutions);
-                     raw.count = static_cast<int>(w.solutions.size());
-                     const int n = std::min(raw.count, kMaxPoses);
-                     for (int k = 0; k < n; ++k)
-                     {
-                         const auto& sol = w.solutions[static_cast<size_t>(k)];
-                         for (int r = 0; r < 3; ++r)
-                             for (int c = 0; c < 3; ++c)
-                                 raw.v[k][3 * r + c] = sol.R(r, c);
-                         for (int i = 0; i < 3; ++i)
-                             raw.v[k][9 + i] = sol.station[i];
-                     }
+                     rawFromKernel(w.solutions, raw);
                  }});
     const auto opencv = [](int flags) {
         return [flags](const Input& in, Raw& raw, Workspace& w) {

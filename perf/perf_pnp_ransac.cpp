@@ -32,6 +32,9 @@
 // median CPU time per pass (= per call on the same instances): ours / cv_P3P (the target of issue 3: at least 3x faster, a ratio
 // <= 0.333), ours / cv_AP3P, ours / cv_USAC and ours / opengv per scene; then the accuracy pass
 // of every solver.
+// --success_scenes=N [--success_outliers=0.95] [--success_solver=ours] runs no benchmark: it counts the successes of every
+// solver on N seeded scenes of 3,000 points at that outlier share, with 95 % Wilson intervals and
+// the clean-sample ceiling of uniform three-point sampling (see successSweep()).
 // Under AddressSanitizer the top-level CMakeLists.txt keeps Eigen's malloc (OpenGV's ABI).
 #include <benchmark/benchmark.h>
 
@@ -315,10 +318,93 @@ std::string benchmarkName(Solver solver, int scene)
     return std::string(kScenes[scene].name) + "/" + solverName(solver);
 }
 
+/** The probability that at least one of `samples` uniform samples of three distinct points of
+`n` holds only inliers, with `inliers` of them: the ceiling of every RANSAC that draws uniform
+minimal samples (cv_USAC and cv_MAGSAC too), whatever it does with a clean sample. */
+double cleanSampleCeiling(int n, int inliers, int samples)
+{
+    const double p = static_cast<double>(inliers) * (inliers - 1) * (inliers - 2) /
+                     (static_cast<double>(n) * (n - 1) * (n - 2));
+    return 1.0 - std::exp(samples * std::log1p(-p));
+}
+
+/** --success_scenes=N [--success_outliers=0.95] [--success_solver=NAME]: the success count of every solver on N seeded
+scenes of 3,000 points at that outlier share (seeds kSeed + i, as the benchmark rows), with the
+95 % Wilson interval of each share and the clean-sample ceiling; no timing. The 20 scenes of a
+row resolve a success share only to about +-0.2; this settles whether two solvers differ. */
+int successSweep(int count, double outliers, const std::string& only)
+{
+    cv::setNumThreads(1);
+    SceneSpec spec;
+    spec.points = 3000;
+    spec.inlierRatio = 1.0 - outliers;
+    spec.noise = 0.5;
+    std::vector<int> successes(std::size(kSolvers), 0);
+    for (int i = 0; i < count; ++i)
+    {
+        spec.seed = kSeed + static_cast<std::uint64_t>(i);
+        Instance in;
+        in.scene = makePnPScene(spec);
+        in.K = cv::Mat(in.scene.K).clone();
+#if RESECTION_PERF_HAVE_OPENGV
+        for (int k = 0; k < spec.points; ++k)
+        {
+            in.bearings.push_back(observedBearing(in.scene, k));
+            const cv::Point3d& X = in.scene.objectPoints[static_cast<size_t>(k)];
+            in.points.push_back(Eigen::Vector3d(X.x, X.y, X.z));
+        }
+        in.adapter =
+            std::make_unique<opengv::absolute_pose::CentralAbsoluteAdapter>(in.bearings, in.points);
+#endif
+        Outputs o;
+        for (size_t s = 0; s < std::size(kSolvers); ++s)
+            if (only.empty() || only == solverName(kSolvers[s]))
+                successes[s] += solveOnce(kSolvers[s], in, o) < 1e-3 ? 1 : 0;
+    }
+    const int inliers = static_cast<int>(std::lround(spec.inlierRatio * spec.points));
+    std::printf(
+        "success on %d scenes of %d points, %.0f %% outliers, 0.5 px, threshold %.1f px, "
+        "maxIterations %d; clean-sample ceiling %.4f\n",
+        count, spec.points, 100.0 * outliers, kThreshold, kMaxIterations,
+        cleanSampleCeiling(spec.points, inliers, kMaxIterations));
+    const double z = 1.959964;
+    for (size_t s = 0; s < std::size(kSolvers); ++s)
+    {
+        if (!only.empty() && only != solverName(kSolvers[s]))
+            continue;
+        const double k = successes[s], n = count, ph = k / n;
+        const double centre = (ph + z * z / (2 * n)) / (1 + z * z / n);
+        const double half =
+            z / (1 + z * z / n) * std::sqrt(ph * (1 - ph) / n + z * z / (4 * n * n));
+        std::printf("  %-16s %4d/%d = %.3f  (95 %% Wilson %.3f-%.3f)\n", solverName(kSolvers[s]),
+                    successes[s], count, ph, centre - half, centre + half);
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
+    int sweepScenes = 0;
+    double sweepOutliers = 0.95;
+    std::string sweepSolver;
+    int kept = 1;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        if (a.rfind("--success_scenes=", 0) == 0)
+            sweepScenes = std::stoi(a.substr(17));
+        else if (a.rfind("--success_outliers=", 0) == 0)
+            sweepOutliers = std::stod(a.substr(19));
+        else if (a.rfind("--success_solver=", 0) == 0)
+            sweepSolver = a.substr(17);
+        else
+            argv[kept++] = argv[i];
+    }
+    argc = kept;
+    if (sweepScenes > 0)
+        return successSweep(sweepScenes, sweepOutliers, sweepSolver);
     const auto prepare = [] {
         cv::setNumThreads(
             1);          // one thread for every solver (cv::solvePnPRansac uses no more anyway)

@@ -239,6 +239,40 @@ TEST(P3PApproximate, RecoversNoisyPosesNearTheDangerCylinder)
     }
 }
 
+TEST(P3PApproximate, FindsAtLeastWhatP3PKneipFindsAtOnePixel)
+{
+    // The target of issue 14 at 1 px (f = 800 px): the best solution within tau at least as often
+    // as p3p_kneip's (which returns a pose for the real part of every complex root), on General
+    // and on the danger-cylinder rows farther out than the test above (rho 0.1 was the row where
+    // the least-squares candidate alone fell 1.3 points short of p3p_kneip, 20,000 instances).
+    const double sigma = 1.0;
+    struct Row
+    {
+        double rho;  // NaN: General
+        std::uint64_t count;
+    };
+    for (const Row row : {Row{kNaN, 20000}, Row{0.1, 4000}, Row{0.03, 4000}, Row{0.01, 4000}})
+    {
+        size_t exactFound = 0, approxFound = 0, kneipFound = 0;
+        for (std::uint64_t i = 0; i < row.count; ++i)
+        {
+            const Instance clean = std::isnan(row.rho) ? makeInstance(Family::General, kSeed, i)
+                                                       : cylinderInstance(i, row.rho);
+            const Instance in = withNoise(clean, sigma, 0x6E6F697365ull);
+            const double tau = 1e-6 + 100.0 * sigma / in.K(0, 0);
+            exactFound += bestError(in, exactSolutions(in)) < tau;
+            approxFound += bestError(in, withApproximate(in)) < tau;
+            kneipFound += bestKneipError(in) < tau;
+        }
+        std::cout << "[ stats    ] " << (std::isnan(row.rho) ? "General" : "DangerCylinder")
+                  << " rho=" << row.rho << " sigma=1 px: found exact " << exactFound
+                  << ", with approximate " << approxFound << ", p3p_kneip " << kneipFound << " of "
+                  << row.count << "\n";
+        EXPECT_GE(approxFound, kneipFound) << "rho=" << row.rho;
+        EXPECT_GT(approxFound, exactFound) << "rho=" << row.rho;
+    }
+}
+
 TEST(P3PApproximate, NeverReturnsMoreThanFourOrBehindTheCamera)
 {
     for (std::uint64_t i = 0; i < 20000; ++i)

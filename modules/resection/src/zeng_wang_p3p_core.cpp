@@ -559,6 +559,31 @@ bool procrustesPose(const Eigen::Matrix3d& P, const Eigen::Matrix3d& u, const do
     return std::isfinite(sol.rayError);
 }
 
+// Tries the approximate solution of the distances r: its Kabsch pose, kept when every point lies
+// in front, its rayError is at most maxRayError and it is no copy of a solution from first on (of
+// two approximate copies the better fit stays; an exact one always wins).
+void appendApproximate(const Problem& p, const double* r, double maxRayError, size_t first,
+                       std::vector<P3PSolution>& solutions)
+{
+    P3PSolution sol = makeSolution(p, r);
+    sol.approximate = true;
+    // Two starts near one double root reach the same least-squares minimum only up to the slow
+    // convergence there (J singular): closer than 1e-3 of the scene size, they are one solution.
+    const double copy = 1e-3 * std::sqrt(p.scale);
+    size_t same = solutions.size();
+    for (size_t i = first; i < solutions.size() && same == solutions.size(); ++i)
+        if ((solutions[i].distances - sol.distances).cwiseAbs().maxCoeff() <= copy)
+            same = i;
+    if (same != solutions.size() && !solutions[same].approximate)
+        return;
+    if (!procrustesPose(p.in.P, p.in.u, r, sol) || !(sol.rayError <= maxRayError))
+        return;
+    if (same == solutions.size())
+        solutions.push_back(sol);
+    else if (sol.rayError < solutions[same].rayError)
+        solutions[same] = sol;
+}
+
 // Approximate solutions of the near-roots (solveP3PZengWangApproximate()), appended after the
 // exact ones, which start at solutions[first].
 void appendApproximateSolutions(const Problem& p, double maxRayError, size_t first,
@@ -566,27 +591,21 @@ void appendApproximateSolutions(const Problem& p, double maxRayError, size_t fir
 {
     double nearRoots[4];
     const int nnear = positiveQuarticNearRoots(p.N, nearRoots);
-    // Two starts near one double root reach the same least-squares minimum only up to the slow
-    // convergence there (J singular): closer than 1e-3 of the scene size, they are one solution.
-    const double copy = 1e-3 * std::sqrt(p.scale);
     for (int k = 0; k < nnear; ++k)
     {
-        double r[3];
-        if (!startingDistances(p.law, nearRoots[k], r) ||
-            !leastSquaresDistances(p.law, maxRayError, r))
+        // Two candidates per near-root: the least-squares minimum of eqs. 12-14 and the starting
+        // distances themselves (eqs. 28-30 at the near-root). The minimum is the better fit of the
+        // equations, but it lies on the side of the nearest real root that the noise pushed it
+        // to, or is that root (then a copy of an exact solution, not kept); the start is a guess
+        // between the pair's two merged solutions and is often closer to the noise-free pose.
+        // General, 1 px, 10^5 instances: 96.614 % found with the minimum only, 96.767 % with both.
+        double start[3];
+        if (!startingDistances(p.law, nearRoots[k], start))
             continue;
-        P3PSolution sol = makeSolution(p, r);
-        sol.approximate = true;
-        if (!procrustesPose(p.in.P, p.in.u, r, sol) || !(sol.rayError <= maxRayError))
-            continue;
-        size_t same = solutions.size();
-        for (size_t i = first; i < solutions.size() && same == solutions.size(); ++i)
-            if ((solutions[i].distances - sol.distances).cwiseAbs().maxCoeff() <= copy)
-                same = i;
-        if (same == solutions.size())
-            solutions.push_back(sol);
-        else if (solutions[same].approximate && sol.rayError < solutions[same].rayError)
-            solutions[same] = sol;  // of two copies the better fit; an exact one always wins
+        double r[3] = {start[0], start[1], start[2]};
+        if (leastSquaresDistances(p.law, maxRayError, r))
+            appendApproximate(p, r, maxRayError, first, solutions);
+        appendApproximate(p, start, maxRayError, first, solutions);
     }
     // At most four solutions: drop the approximate ones with the largest rayError first.
     while (solutions.size() - first > 4)

@@ -28,11 +28,14 @@ struct P3PSolution
      *  0 where J is singular: on the danger cylinder, where two solutions merge. Near the cylinder
      *  it falls in proportion to the relative distance of the station from it, and the errors of
      *  the distances grow as its inverse. An approximate solution sits at a least-squares minimum
-     *  with a nonzero residual, where J^T f = 0 makes J singular: its figure is ~0 by construction. */
+     *  with a nonzero residual, where J^T f = 0 makes J singular: its figure is ~0 by construction
+     *  (the unrefined starting distances of a near-root, the other approximate candidate, have
+     *  a small figure too: they lie between the two merged solutions). */
     double conditioning = 0.0;
     /** True when the solution comes from a near-root (solveP3PZengWangApproximate() only): a pair
      *  of roots of eq. 21 that the data's noise made complex; its distances are the least-squares
-     *  solution of eqs. 12-14 and its pose the best rotation of the three points (Kabsch). */
+     *  solution of eqs. 12-14 or the starting distances of the near-root (eqs. 28-30), and its
+     *  pose the best rotation of the three points (Kabsch). */
     bool approximate = false;
     /** Approximate solutions: the largest angle (rad) between a given bearing and the ray of the
      *  pose to its control point. Exact solutions: 0 (not computed; the kernel's rotation check
@@ -51,10 +54,12 @@ int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d&
 
 /** solveP3PZengWang() plus the approximate solutions that image noise turns complex.
  *  After the exact solutions (appended first, identical to solveP3PZengWang()'s), each near-root
- *  of eq. 21 (positiveQuarticNearRoots(): a local minimum of |f| that does not reach zero) gives
- *  starting distances by eqs. 28-30, which a damped Gauss-Newton iteration takes to the
- *  least-squares solution of eqs. 12-14; the distances are then inconsistent, so the pose is the
- *  best rotation and station of the three points along their rays (Kabsch). Such a solution is
+ *  of eq. 21 (positiveQuarticNearRoots(): a local minimum of |f| that does not reach zero, or the
+ *  real part of a complex pair) gives starting distances by eqs. 28-30, and a damped Gauss-Newton
+ *  iteration takes them to the least-squares solution of eqs. 12-14; both the start and the
+ *  minimum are candidates (the minimum often slides onto a nearby real root, while the start lies
+ *  between the merged pair, nearer the noise-free pose). Their distances are inconsistent, so the
+ *  pose is the best rotation and station of the three points along their rays (Kabsch). One is
  *  kept, flagged P3PSolution::approximate, when every control point lies in front of the camera,
  *  its P3PSolution::rayError is at most @p maxRayError and it is not a copy of a solution already
  *  returned; at most four solutions in all (the approximate ones with the largest rayError go

@@ -226,7 +226,8 @@ TEST(P3PApproximate, RecoversNoisyPosesNearTheDangerCylinder)
                   << ", p3p_kneip " << kneipFound << " of " << n << " (approximate returned "
                   << approxReturned << ", tau " << tau << ")\n";
         // The figure of an approximate solution is small: the least-squares minimum of eqs. 12-14
-        // with a nonzero residual has a singular Jacobian (the bounded iteration stops near it).
+        // with a nonzero residual has a singular Jacobian (the bounded iteration stops near it),
+        // and the other candidate, the near-root's start, lies between two merged solutions.
         ASSERT_FALSE(conditioning.empty());
         std::sort(conditioning.begin(), conditioning.end());
         std::cout << "[ stats    ] conditioning of the approximate solutions: median "

@@ -179,12 +179,13 @@ bool ferrariRoots(const double* m, double* x, int& count)
     const double factors[2][2] = {{-w, 0.5 * p + s + h}, {w, 0.5 * p + s - h}};
     const double B1 = factors[0][0], C1 = factors[0][1], B2 = factors[1][0], C2 = factors[1][1];
     // (y^2 + B1 y + C1)(y^2 + B2 y + C2) = y^4 + (C1 + C2 + B1 B2) y^2 + (B1 C2 + B2 C1) y + C1 C2.
-    const double e2 =
-        std::abs(C1 + C2 + B1 * B2 - p) / (std::abs(C1) + std::abs(C2) + s + std::abs(p));
-    const double e3 =
-        std::abs(B1 * C2 + B2 * C1 - q) / (w * (std::abs(C1) + std::abs(C2)) + std::abs(q));
-    const double e4 = std::abs(C1 * C2 - r) / (std::abs(C1 * C2) + std::abs(r) + 1e-300);
-    if (!(std::max({e2, e3, e4}) <= 1e-10))
+    // Relative errors of the y^2, y and 1 coefficients at most 1e-10, compared without dividing.
+    const double sumC = std::abs(C1) + std::abs(C2);
+    const bool reproduces =
+        std::abs(C1 + C2 + B1 * B2 - p) <= 1e-10 * (sumC + s + std::abs(p)) &&
+        std::abs(B1 * C2 + B2 * C1 - q) <= 1e-10 * (w * sumC + std::abs(q)) &&
+        std::abs(C1 * C2 - r) <= 1e-10 * (std::abs(C1 * C2) + std::abs(r) + 1e-300);
+    if (!reproduces)
         return false;
     count = 0;
     for (const auto& f : factors)
@@ -204,14 +205,17 @@ bool ferrariRoots(const double* m, double* x, int& count)
             if (root > 0.0)  // only positive roots are wanted
                 x[count++] = root;
     }
+    const double am[5] = {1.0, std::abs(a), std::abs(b), std::abs(c), std::abs(d)};
     for (int i = 0; i < count; ++i)
     {
-        // Newton to the rounding level of the evaluation (Ferrari's digits need 0-2 steps).
+        // Newton to the rounding level of the evaluation (Ferrari's digits need 0-2 steps); the
+        // level is magnitude() with the absolute coefficients formed once.
         double f, df;
         for (int it = 0; it < 3; ++it)
         {
             evaluate(m, 4, x[i], f, df);
-            if (std::abs(f) <= 4e-16 * magnitude(m, 4, x[i]))
+            const double ax = std::abs(x[i]);
+            if (std::abs(f) <= 4e-16 * ((((ax + am[1]) * ax + am[2]) * ax + am[3]) * ax + am[4]))
                 break;
             if (it == 2 || df == 0.0)
                 return false;  // not converged: isolate instead

@@ -354,8 +354,11 @@ void distanceRatioQuartic(const CosineLaw& law, double N[5])
 // Distances (R1, R2, R3) of the root n (eqs. 28-31), polished on eqs. 12-14; appended to d with
 // their residual. R2 from eq. 30 (with R1): the root that also satisfies eq. 13 is kept; both are
 // kept when both do (a double root n carries two solutions; copies merge later). Eq. 31 (with R3)
-// serves when neither root of eq. 30 fits (its discriminant lost to rounding). Returns the count.
-int distancesOfRoot(const CosineLaw& law, double n, double scale, Distances* d, double* residual)
+// serves when neither root of eq. 30 fits (its discriminant lost to rounding). A distance below
+// minDistance (1e-7 of the triangle size) puts the station on a control point: the limit of a
+// root n -> infinity or 0 (N1 or N5 ~ 0), not a resection. Returns the count.
+int distancesOfRoot(const CosineLaw& law, double n, double scale, double minDistance, Distances* d,
+                    double* residual)
 {
     const double den = n * n - law.F1 * n + 1.0;
     if (!(den > 0.0))
@@ -378,9 +381,6 @@ int distancesOfRoot(const CosineLaw& law, double n, double scale, Distances* d, 
                                               law.L3s)  // eq. 12
                                    : HUGE_VAL;
     }
-    // A distance below 1e-7 of the triangle size puts the station on a control point: the limit
-    // of a root n -> infinity or 0 (N1 or N5 ~ 0), not a resection.
-    const double minDistance = 1e-7 * std::sqrt(scale);
     int count = 0;
     for (int i = 0; i < ncand; ++i)
     {
@@ -436,17 +436,20 @@ int appendExactSolutions(const Problem& p, const TriadAlignment& triad,
     Distances found[8];
     double residual[8];
     int nfound = 0;
+    const double length = std::sqrt(p.scale);
     for (int k = 0; k < nroots; ++k)
-        nfound += distancesOfRoot(p.law, roots[k], p.scale, found + nfound, residual + nfound);
-    nfound = mergeDuplicates(found, residual, nfound, std::sqrt(p.scale));
+        nfound += distancesOfRoot(p.law, roots[k], p.scale, 1e-7 * length, found + nfound,
+                                  residual + nfound);
+    nfound = mergeDuplicates(found, residual, nfound, length);
 
     const size_t first = solutions.size();
     for (int k = 0; k < nfound; ++k)
     {
         const double* r = found[k].r;
-        P3PSolution sol = makeSolution(p, r);
-        if (triad.pose(r, p.in.u, sol.R, sol.station))
-            solutions.push_back(sol);
+        solutions.push_back(makeSolution(p, r));  // posed in place: no copy of the solution
+        P3PSolution& sol = solutions.back();
+        if (!triad.pose(r, p.in.u, sol.R, sol.station))
+            solutions.pop_back();
     }
     return static_cast<int>(solutions.size() - first);
 }

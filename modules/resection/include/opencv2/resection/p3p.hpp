@@ -49,8 +49,9 @@ struct CV_EXPORTS_W_SIMPLE ExteriorOrientation
     orientation does not come from a resection (exteriorOrientationFromRvecTvec). */
     CV_PROP_RW double conditioning;
     /** True for an approximate solution (only returned when P3PParams::approximate asks for
-    them): image noise made a pair of roots of eq. 21 complex, and this pose is the least-squares
-    fit of eqs. 12-14 and of the three rays there (see doc/p3p.md); its rayError says how well. */
+    them): image noise made a pair of roots of eq. 21 complex, and this pose fits the three rays
+    from distances near the pair: the least-squares solution of eqs. 12-14, or the distances of
+    eqs. 28-30 at the pair itself (see doc/p3p.md); its rayError says how well. */
     CV_PROP_RW bool approximate;
     /** Approximate solutions: the largest angle (radians) between a measured ray of points 1-3 and
     the ray of this pose to the control point. Exact solutions: 0 (they reproduce the rays to
@@ -62,8 +63,9 @@ struct CV_EXPORTS_W_SIMPLE ExteriorOrientation
 
 With image noise, two solutions near a double root of eq. 21 (a station near the danger cylinder)
 can turn into a complex pair that the exact solver drops. With @ref approximate set, each such pair
-gives an approximate solution (least-squares distances of eqs. 12-14 and the best pose of the three
-points), returned after the exact ones and flagged ExteriorOrientation::approximate.
+gives up to two approximate solutions (the least-squares distances of eqs. 12-14, and the distances
+of eqs. 28-30 at the pair, each with the best pose of the three points), returned after the exact
+ones and flagged ExteriorOrientation::approximate; at most four solutions in all.
 */
 struct CV_EXPORTS_W_SIMPLE P3PParams
 {

@@ -328,24 +328,31 @@ bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int
 namespace {
 
 // Whether the symmetric 8 x 8 matrix G (lower triangle read) is positive definite: an unpivoted
-// Cholesky factorisation that meets no non-positive pivot.
+// LDL^T factorisation (G = L D L^T, L unit lower triangular) that meets no non-positive pivot,
+// d_j = G_jj - sum_{k<j} L_jk^2 d_k, L_ij = (G_ij - sum_{k<j} L_ik L_jk d_k) / d_j: the pivots of
+// the Cholesky factorisation squared, without its square roots (one division per column).
 bool positiveDefinite8(double G[8][8])
 {
+    double D[8];
     for (int j = 0; j < 8; ++j)
     {
+        double w[8];  // w_k = L_jk d_k
         double d = G[j][j];
         for (int k = 0; k < j; ++k)
-            d -= G[j][k] * G[j][k];
+        {
+            w[k] = G[j][k] * D[k];
+            d -= G[j][k] * w[k];
+        }
         if (!(d > 0.0))
             return false;
-        const double l = std::sqrt(d);
-        G[j][j] = l;
+        D[j] = d;
+        const double inv = 1.0 / d;
         for (int i = j + 1; i < 8; ++i)
         {
             double v = G[i][j];
             for (int k = 0; k < j; ++k)
-                v -= G[i][k] * G[j][k];
-            G[i][j] = v / l;
+                v -= G[i][k] * w[k];
+            G[i][j] = v * inv;
         }
     }
     return true;
@@ -367,9 +374,9 @@ bool nullVector8x9(double X[8][9], double out[9])
         if (!(norm > 0.0))
             return false;
         const double alpha = v[j] > 0.0 ? -norm : norm;  // H x = alpha e_j, no cancellation
-        const double v0 = v[j] - alpha;
+        const double v0 = v[j] - alpha, inv0 = 1.0 / v0;
         for (int i = j + 1; i < 9; ++i)
-            v[i] /= v0;
+            v[i] *= inv0;
         beta[j] = -v0 / alpha;
         v[j] = alpha;
         for (int c = j + 1; c < 8; ++c)  // apply H_j to the remaining columns
@@ -408,21 +415,24 @@ int solveLinearMinimal(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, con
     // The other eigenvalues of eq. 9 in the caller's rays: X X^T holds the eight nonzero ones of
     // X^T X (lambda = sigma^2 for a^T a = 2); all lie above Th when X X^T - Th I is positive
     // definite. A row of X is u1 (x) u2 (eq. 3), so (X X^T)_ij = (u1i . u1j) (u2i . u2j).
+    Eigen::Vector2d p1[8], p2[8];
+    for (int k = 0; k < 8; ++k)
+    {
+        p1[k] = x1[at(idx, k)];
+        p2[k] = x2[at(idx, k)];
+    }
     double G[8][8];
     for (int i = 0; i < 8; ++i)
         for (int j = 0; j <= i; ++j)
-        {
-            const Eigen::Vector2d &a1 = x1[at(idx, i)], &b1 = x1[at(idx, j)];
-            const Eigen::Vector2d &a2 = x2[at(idx, i)], &b2 = x2[at(idx, j)];
-            G[i][j] = (a1.dot(b1) + 1.0) * (a2.dot(b2) + 1.0) - (i == j ? threshold : 0.0);
-        }
+            G[i][j] =
+                (p1[i].dot(p1[j]) + 1.0) * (p2[i].dot(p2[j]) + 1.0) - (i == j ? threshold : 0.0);
     if (!positiveDefinite8(G))
         return std::isfinite(G[0][0]) ? 0 : -1;
-    const Normalisation n1 = hartley ? hartleyOf(x1, idx, 8) : Normalisation();
-    const Normalisation n2 = hartley ? hartleyOf(x2, idx, 8) : Normalisation();
+    const Normalisation n1 = hartley ? hartleyOf(p1, nullptr, 8) : Normalisation();
+    const Normalisation n2 = hartley ? hartleyOf(p2, nullptr, 8) : Normalisation();
     double X[8][9], v[9];
     for (int k = 0; k < 8; ++k)
-        coplanarityRow(n1.s * (x1[at(idx, k)] - n1.mu), n2.s * (x2[at(idx, k)] - n2.mu), X[k]);
+        coplanarityRow(n1.s * (p1[k] - n1.mu), n2.s * (p2[k] - n2.mu), X[k]);
     if (!nullVector8x9(X, v))
         return 0;
     Eigen::Matrix3d Ap;
@@ -439,6 +449,80 @@ int solveLinearMinimal(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, con
 }
 
 // ---- decomposition (3.(3)-(6)) -------------------------------------------------------------------
+
+namespace {
+
+// A unit (cos, sin) pair: an angle by its cosine and sine, without trigonometric functions.
+struct Rotor
+{
+    double c = 1.0, s = 0.0;
+};
+
+// The (cos, sin) of atan2(y, x); (1, 0) for atan2(0, 0) = 0.
+inline Rotor rotorOf(double y, double x)
+{
+    const double h = std::sqrt(x * x + y * y);
+    return h > 0.0 ? Rotor{x / h, y / h} : Rotor{};
+}
+
+/* The four kappa1 of eq. 18 as (cos, sin): sin 2 kappa1 = s2k gives alpha = asin(s2k) in
+[-pi/2, pi/2] and kappa1 = alpha / 2, alpha / 2 + pi, (pi - alpha) / 2, (pi - alpha) / 2 - pi.
+cos alpha = sqrt((1 - s2k)(1 + s2k)) >= 0; the half angle alpha / 2 in [-pi/4, pi/4] has
+cos = sqrt((1 + cos alpha) / 2) >= 1 / sqrt(2) and sin = sin alpha / (2 cos(alpha / 2)); the
+others follow by kappa + pi -> (-c, -s) and pi / 2 - kappa -> (s, c). */
+void kappaRotors(double s2k, Rotor out[4])
+{
+    const double ca = std::sqrt(std::max(0.0, (1.0 - s2k) * (1.0 + s2k)));
+    const double ch = std::sqrt(0.5 * (1.0 + ca)), sh = s2k / (2.0 * ch);
+    out[0] = {ch, sh};
+    out[1] = {-ch, -sh};
+    out[2] = {sh, ch};
+    out[3] = {-sh, -ch};
+}
+
+/* Eqs. 20-23 for one (kappa1, phi1): the phi2 of |sin phi2| = |n13| (n1 = n2 x n3) and cos phi2
+= +-hypot(n23, n33), omega2 (22), kappa2 (23, lines 1-2) and the consistency test of (23), lines
+3-4. The angle sets that pass are written from out[written] on (at most capacity); returns the new
+count (also counting those beyond capacity). Angles by their (cos, sin), atan2 for the output only. */
+int rightAngles(const Eigen::Vector3d& n2, const Eigen::Vector3d& n3, double phi1, double kappa1,
+                double tolerance, RelativeAngles* out, int written, int capacity)
+{
+    const double cphi = std::sqrt(n2.z() * n2.z() + n3.z() * n3.z());
+    const double s13 = std::abs(n2.x() * n3.y() - n2.y() * n3.x());
+    const Rotor base = rotorOf(s13, cphi);  // phi2 = base, -base, pi - base, -(pi - base)
+    const Rotor phis[4] = {
+        {base.c, base.s}, {base.c, -base.s}, {-base.c, base.s}, {-base.c, -base.s}};
+    for (int k = 0; k < 4; ++k)
+    {
+        const double cp2 = phis[k].c, sp2 = phis[k].s;
+        if (!(std::abs(cp2) > 1e-12))
+            continue;
+        const Rotor om = rotorOf(n2.z() / cp2, n3.z() / cp2);  // (22)
+        const double co = om.c, so = om.s;
+        // (23), lines 1-2: [-co, so sp2; so sp2, co] (sin k2, cos k2) = (n21, n22).
+        const double a11 = -co, a12 = so * sp2, a22 = co;
+        const double det = a11 * a22 - a12 * a12;
+        if (!(std::abs(det) > 1e-12))
+            continue;
+        const double sk2 = (n2.x() * a22 - a12 * n2.y()) / det;
+        const double ck2 = (a11 * n2.y() - a12 * n2.x()) / det;
+        // (23), lines 3-4 as the consistency test.
+        if (std::abs(so * sk2 + co * sp2 * ck2 - n3.x()) > tolerance ||
+            std::abs(-so * ck2 + co * sp2 * sk2 - n3.y()) > tolerance)
+            continue;
+        if (written < capacity)
+        {
+            const double b = std::atan2(base.s, base.c);
+            const double phi2[4] = {b, -b, kPi - b, -(kPi - b)};
+            out[written] << phi1, kappa1, wrapAngle(std::atan2(so, co)), wrapAngle(phi2[k]),
+                std::atan2(sk2, ck2);
+        }
+        ++written;
+    }
+    return written;
+}
+
+}  // namespace
 
 int decomposeCoplanarity(const Eigen::Matrix3d& Ain, double tolerance, RelativeAngles* out,
                          int capacity)
@@ -459,17 +543,17 @@ int decomposeCoplanarity(const Eigen::Matrix3d& Ain, double tolerance, RelativeA
     // 3.(4): m21 n3 = p + m31 n2, m22 n3 = q + m32 n2 (the printed first one lost its "+").
     const Eigen::Vector3d P = p + m31 * n2, Qv = q + m32 * n2;
     // (18): m21 m22 |n3|^2 = -sin(kappa1) cos(kappa1) = -sin(2 kappa1) / 2.
-    const double s2k = std::clamp(-2.0 * P.dot(Qv), -1.0, 1.0);
-    const double alpha = std::asin(s2k);
-    const double kappas[4] = {wrapAngle(0.5 * alpha), wrapAngle(0.5 * alpha + kPi),
-                              wrapAngle(0.5 * (kPi - alpha)), wrapAngle(0.5 * (kPi - alpha) - kPi)};
-    // |phi1| from m33 = cos phi1 (15) and |sin phi1| = |(m31, m32)| (17, eq. 13-1), by atan2:
-    // acos(m33) alone loses half the digits for small phi1.
-    const double phi1Abs = std::atan2(std::hypot(m31, m32), m33);
+    Rotor kappas[4];
+    kappaRotors(std::clamp(-2.0 * P.dot(Qv), -1.0, 1.0), kappas);
+    // |phi1| from m33 = cos phi1 (15) and |sin phi1| = |(m31, m32)| (17, eq. 13-1): sin |phi1|
+    // = hypot(m31, m32) / hypot(hypot(m31, m32), m33), not via acos(m33) (half the digits for
+    // small phi1).
+    const double s1 = std::sqrt(m31 * m31 + m32 * m32);
+    const Rotor phi1Abs = rotorOf(s1, m33);
     int written = 0;
-    for (double kappa1 : kappas)
+    for (const Rotor& kappa : kappas)
     {
-        const double sk = std::sin(kappa1), ck = std::cos(kappa1);
+        const double sk = kappa.s, ck = kappa.c;
         // (19): the better conditioned of the two expressions for n3.
         const Eigen::Vector3d n3 =
             std::abs(sk) >= std::abs(ck) ? Eigen::Vector3d(P / -sk) : Eigen::Vector3d(Qv / ck);
@@ -477,41 +561,12 @@ int decomposeCoplanarity(const Eigen::Matrix3d& Ain, double tolerance, RelativeA
             continue;
         for (int sign1 = 0; sign1 < 2; ++sign1)
         {
-            const double phi1 = sign1 == 0 ? phi1Abs : -phi1Abs;
             // Eq. 17 with eq. 13-1: m31 = sin phi1 cos kappa1, m32 = sin phi1 sin kappa1.
-            const double sp1 = std::sin(phi1);
+            const double sp1 = sign1 == 0 ? phi1Abs.s : -phi1Abs.s;
             if (std::abs(sp1 * ck - m31) > tolerance || std::abs(sp1 * sk - m32) > tolerance)
                 continue;
-            // (20)-(21): sin omega2 cos phi2 = n23, cos omega2 cos phi2 = n33; |sin phi2| = |n13|
-            // with n1 = n2 x n3 (atan2 instead of acos, for small phi2).
-            const double cphi = std::hypot(n2.z(), n3.z());
-            const double base = std::atan2(std::abs(n2.x() * n3.y() - n2.y() * n3.x()), cphi);
-            const double phis[4] = {base, -base, kPi - base, -(kPi - base)};
-            for (double phi2 : phis)
-            {
-                const double cp2 = std::cos(phi2), sp2 = std::sin(phi2);
-                if (!(std::abs(cp2) > 1e-12))
-                    continue;
-                const double omega2 = std::atan2(n2.z() / cp2, n3.z() / cp2);  // (22)
-                const double co = std::cos(omega2), so = std::sin(omega2);
-                // (23), lines 1-2: [-co, so sp2; so sp2, co] (sin k2, cos k2) = (n21, n22).
-                const double a11 = -co, a12 = so * sp2, a22 = co;
-                const double det = a11 * a22 - a12 * a12;
-                if (!(std::abs(det) > 1e-12))
-                    continue;
-                const double sk2 = (n2.x() * a22 - a12 * n2.y()) / det;
-                const double ck2 = (a11 * n2.y() - a12 * n2.x()) / det;
-                // (23), lines 3-4 as the consistency test.
-                if (std::abs(so * sk2 + co * sp2 * ck2 - n3.x()) > tolerance ||
-                    std::abs(-so * ck2 + co * sp2 * sk2 - n3.y()) > tolerance)
-                    continue;
-                if (written < capacity)
-                {
-                    RelativeAngles& o = out[written];
-                    o << phi1, kappa1, wrapAngle(omega2), wrapAngle(phi2), std::atan2(sk2, ck2);
-                }
-                ++written;
-            }
+            const double phi1 = std::atan2(sp1, phi1Abs.c), kappa1 = wrapAngle(std::atan2(sk, ck));
+            written = rightAngles(n2, n3, phi1, kappa1, tolerance, out, written, capacity);
         }
     }
     return std::min(written, capacity);
@@ -553,6 +608,29 @@ Eigen::Matrix<double, 9, 1> essentialResidual(const Eigen::Matrix3d* basis, int 
     return Eigen::Map<const Eigen::Matrix<double, 9, 1>>(E.data());
 }
 
+/* The Jacobian of essentialResidual() at alpha (B its matrix there), analytic: with
+A = sum alpha_k basis[k] and B = sqrt(2) A / ||A||, dB/dalpha_k = (sqrt(2) / ||A||) (basis[k] -
+A (A : basis[k]) / ||A||^2) =: B_k, and d(B B^T B - B) = B_k B^T B + B B_k^T B + B B^T B_k - B_k.
+Columns d..3 are zero. */
+Eigen::Matrix<double, 9, 4> essentialJacobian(const Eigen::Matrix3d* basis, int d,
+                                              const Eigen::Vector4d& alpha,
+                                              const Eigen::Matrix3d& B)
+{
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < d; ++k)
+        A += alpha[k] * basis[k];
+    const double n2 = A.squaredNorm(), scale = std::sqrt(2.0 / n2);
+    const Eigen::Matrix3d BtB = B.transpose() * B, BBt = B * B.transpose();
+    Eigen::Matrix<double, 9, 4> J = Eigen::Matrix<double, 9, 4>::Zero();
+    for (int k = 0; k < d; ++k)
+    {
+        const Eigen::Matrix3d Bk = scale * (basis[k] - A * (A.cwiseProduct(basis[k]).sum() / n2));
+        const Eigen::Matrix3d dE = Bk * BtB + B * (Bk.transpose() * B) + BBt * Bk - Bk;
+        J.col(k) = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dE.data());
+    }
+    return J;
+}
+
 }  // namespace
 
 int essentialInSubspace(const Eigen::Matrix3d* basis, int d, double accept, Eigen::Matrix3d* out,
@@ -573,23 +651,14 @@ int essentialInSubspace(const Eigen::Matrix3d* basis, int d, double accept, Eige
     int written = 0;
     for (int st = 0; st < ns; ++st)
     {
-        // Levenberg-Marquardt on the unit sphere of alpha (numerical Jacobian; d <= 4).
+        // Levenberg-Marquardt on the unit sphere of alpha (essentialJacobian(); d <= 4).
         Eigen::Vector4d alpha = starts[st];
         Eigen::Matrix3d B;
         Eigen::Matrix<double, 9, 1> r = essentialResidual(basis, d, alpha, B);
         double cost = r.squaredNorm(), mu = 1e-3;
         for (int it = 0; it < 50 && cost > 1e-30; ++it)
         {
-            Eigen::Matrix<double, 9, 4> J = Eigen::Matrix<double, 9, 4>::Zero();
-            Eigen::Matrix3d scratch;
-            for (int k = 0; k < d; ++k)
-            {
-                const double h = 1e-6;
-                const Eigen::Vector4d e = h * Eigen::Vector4d::Unit(k);
-                J.col(k) = (essentialResidual(basis, d, alpha + e, scratch) -
-                            essentialResidual(basis, d, alpha - e, scratch)) /
-                           (2.0 * h);
-            }
+            const Eigen::Matrix<double, 9, 4> J = essentialJacobian(basis, d, alpha, B);
             Eigen::Matrix4d M = (J.transpose() * J);
             const Eigen::Vector4d g = J.transpose() * r;
             M.diagonal() *= 1.0 + mu;

@@ -55,6 +55,12 @@ void copyPoints(const Mat& m, int count, int dims, double* out, const char* name
     checkCoordinates(out, count, dims, name);
 }
 
+// Whether checkEntry() / checkFocal() would accept v. The readers below format an entry's name
+// only when it fails: one cv::format costs about 0.2 us, and eleven of them per camera matrix made
+// up most of the overhead of the P3P entry point (whose kernel takes 0.4 us).
+bool entryAcceptable(double v) { return std::isfinite(v) && std::abs(v) <= kMaxMagnitude; }
+bool focalAcceptable(double f) { return f >= kMinFocal && f <= kMaxMagnitude; }  // NaN: false
+
 void checkEntry(double v, const char* name, const char* entry)
 {
     if (!std::isfinite(v))
@@ -176,10 +182,13 @@ Matx33d readCameraMatrix(InputArray cameraMatrix, const char* name)
                                                      name, typeName(m.type()).c_str()));
     Matx33d K;
     m.convertTo(Mat(3, 3, CV_64F, K.val), CV_64F);
-    checkFocal(K(0, 0), format("%s: fx", name).c_str(), "the focal lengths");
-    checkFocal(K(1, 1), format("%s: fy", name).c_str(), "the focal lengths");
+    if (!focalAcceptable(K(0, 0)))
+        checkFocal(K(0, 0), format("%s: fx", name).c_str(), "the focal lengths");
+    if (!focalAcceptable(K(1, 1)))
+        checkFocal(K(1, 1), format("%s: fy", name).c_str(), "the focal lengths");
     for (int i = 0; i < 9; ++i)
-        checkEntry(K.val[i], name, format("(%d, %d)", i / 3, i % 3).c_str());
+        if (!entryAcceptable(K.val[i]))
+            checkEntry(K.val[i], name, format("(%d, %d)", i / 3, i % 3).c_str());
     const double aspect = K(1, 1) / K(0, 0);
     if (!(aspect >= 1.0 / kMaxAspect && aspect <= kMaxAspect))
         CV_Error(Error::StsBadArg,
@@ -217,7 +226,8 @@ bool readDistortion(InputArray distCoeffs, const char* name)
     else
         copyRows<double>(m, count, 1, k);
     for (int i = 0; i < count; ++i)
-        checkEntry(k[i], name, format("coefficient %d", i).c_str());
+        if (!entryAcceptable(k[i]))
+            checkEntry(k[i], name, format("coefficient %d", i).c_str());
     for (int i = 0; i < count; ++i)
         if (k[i] != 0.0)
             return true;
@@ -268,7 +278,8 @@ Vec3d readVector3(InputArray v, const char* name)
     Vec3d out;
     m.reshape(1, 3).convertTo(Mat(3, 1, CV_64F, out.val), CV_64F);
     for (int k = 0; k < 3; ++k)
-        checkEntry(out[k], name, format("element %d", k).c_str());
+        if (!entryAcceptable(out[k]))
+            checkEntry(out[k], name, format("element %d", k).c_str());
     return out;
 }
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Standalone build of the resection module (cv::resection) against an installed OpenCV.
 # Inside an OpenCV source build only modules/resection/ is used (OPENCV_EXTRA_MODULES_PATH).
 cmake_minimum_required(VERSION 3.25)

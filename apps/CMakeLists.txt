@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Command-line programs (standalone build only; an OpenCV in-tree build does not build them). They
 # use the public API only, link the shared library, and are installed to <prefix>/bin.
 include(GNUInstallDirs)

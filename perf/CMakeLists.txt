@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Google Benchmark programs: one executable per perf/perf_*.cpp (main() from ratio_reporter.hpp),
 # built into <build>/perf/. They share the problem generators in test/common with the tests and
 # print the ratios of perf/peers.json after their tables. perf/run.sh runs them all into JSON;

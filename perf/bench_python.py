@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Overhead of the Python binding: resection.solveP3P from Python against the C++ call and against
 cv2.solveP3P from Python, on the same instances, in the same run (a benchmark, not a test).
 

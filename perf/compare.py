@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Compare a perf run with a baseline: raw times and ratios to the peers of the same run.
 
     compare.py BASELINE RUN [--tol-raw F] [--tol-ratio F] [--gate ratio|raw|both] [--peers FILE]

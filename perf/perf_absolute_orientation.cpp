@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Absolute orientation: time per call on the same 100 random similarities (scale 0.01-100, 0.05
 // noise, general 3D points) for N = 3, 10, 100 and 10000 point pairs (the benchmark argument),
 // cycled: one call per benchmark iteration.

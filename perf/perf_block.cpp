@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Block orientation: the time of the whole procedure cv::resection::orientBlock (block.hpp) on
 // synthetic convergent blocks, against the number of photographs and the number of points.
 //

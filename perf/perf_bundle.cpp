@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Bundle adjustment: the time of the self-calibrating bundle adjustment cv::resection::adjustBundle
 // (bundle.hpp) on synthetic aerial blocks of known truth, against their size; Ceres threads 1 and
 // 2, DENSE_SCHUR and SPARSE_SCHUR, standard deviations on and off; and the whole real-block run

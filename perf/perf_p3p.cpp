@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Time per P3P solve on 1,000 noise-free General instances of test/common/p3p_instances.hpp (the
 // same generator and seed as test/test_p3p_random.cpp), cycled: one call per benchmark iteration.
 //

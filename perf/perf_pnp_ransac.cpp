@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Time per robust-pose call on the scenes of issue 3 (test/common/pnp_scenes.hpp: K = 800 px,
 // 640 x 480 image, depths 2..10, outliers uniform in the image), one thread, the same instances
 // for every solver in one run:

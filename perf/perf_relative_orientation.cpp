@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Relative orientation: time per call on the same 200 Volume pairs of test/common/stereo_pairs.hpp
 // (0.5 px noise, rotations +-30 degrees, the 45 mm camera), for N = 8, 12, 50 and 200
 // correspondences (the benchmark argument), cycled: one call per benchmark iteration.

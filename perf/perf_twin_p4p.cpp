@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Points per second of the twin P4P intersection (Grafarend & Shan 1997) beside
 // cv::triangulatePoints, on the same data in the same run: one close-range scene of
 // test/common/twin_p4p_scenes.hpp (the generator of test/test_twin_p4p.cpp), 0.5 px noise, with

@@ -1,4 +1,5 @@
-// This file is part of the resection module benchmarks.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // What every perf_*.cpp program shares: a Google Benchmark reporter that remembers each
 // benchmark's CPU time per iteration (the median over repetitions), the table of peer pairs
 // (perf/peers.json, the same table perf/compare.py gates on) and the common main().

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Runs every perf program (Google Benchmark) into JSON, for perf/compare.py.
 #   perf/run.sh [options]
 #     -b, --build DIR        build folder (default: $BUILD_DIR or build/); configured and built

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Tests of perf/compare.py on runs synthesised from a stored baseline (perf/baselines/*.json).
 
 Run: python3 perf/test_compare.py (ctest: perf_compare). Standard library only.

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # The standalone Python extension: package `resection` = resection/__init__.py + _resection.so
 # (pybind11), laid out in <build>/python/resection so that PYTHONPATH=<build>/python imports it,
 # and installed (component `python`) by `pip install .` through scikit-build-core.

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Reads the public headers of the resection module and writes, for the pybind11 extension:
 
   api_generated.inc  C++ tables: per Python function its overloads in cv2's argument order

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Sample programs: one executable per samples/*.cpp, built into <build>/samples/. They use the
 # public API only and link the shared library, as an application would.
 file(GLOB RESECTION_SAMPLE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

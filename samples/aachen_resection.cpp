@@ -1,4 +1,5 @@
-// This file is part of the resection module samples.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The RWTH Aachen example of Zeng & Wang (1992), as the paper tells it: the quartic in n = R3/R1,
 // both solutions of points 1-3, the fourth-point check, and the critical curve of eq. 66.
 //

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Block orientation without approximate values (Hattori & Seki 4., 5.(2)): the synthetic camera-
 // calibration block of Fig. 1 (10 convergent photographs of a 5 m x 4 m x 2 m target field, a
 // CRC-1-like camera with the Table 2 interior orientation as the truth), oriented from its image

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 /** @file bundle_calibration.cpp
 @brief Self-calibrating bundle adjustment (Hattori & Seki 5.(2), Table 2) on the synthetic
 camera-calibration block of Fig. 1.

@@ -1,4 +1,5 @@
-// This file is part of the resection module samples.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Hattori & Seki's relative orientation in the setting of their section 5.(1) and Table 1, on a
 // synthetic pair you can regenerate: a 45 mm camera (56 x 42 mm format, 10 um pixels), 1.5 m base,
 // near-vertical photography (angles within +-2 degrees) of a 5 m x 5 m x 0.5 m target field about

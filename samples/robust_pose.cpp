@@ -1,4 +1,5 @@
-// This file is part of the resection module samples.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Robust pose from many 3D-2D correspondences with outliers: cv::resection::solvePnPRansac (the
 // Zeng-Wang P3P in a Fischler-Bolles RANSAC with MSAC scoring, local optimisation and a final
 // refinement), what its report holds, and the same scene through cv::solvePnPRansac(SOLVEPNP_P3P).

@@ -1,4 +1,5 @@
-// This file is part of the resection module samples.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Twin P4P (Grafarend & Shan 1997) on a synthetic aerial stereo pair in the spirit of the paper's
 // example: vertical photography with 60 % forward overlap, a 152 mm camera on a 230 mm format
 // (scanned at 15.3 um: f = 10000 px), photo scale about 1:30 000, four known points near the

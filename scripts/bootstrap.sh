@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Installs every Debian package the build, the tests, the benchmarks and the samples need.
 # Idempotent and non-interactive: when everything is installed it only checks (dpkg-query) and
 # changes nothing; otherwise it runs `apt-get update` once and installs what is missing.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Opt-in (not run by scripts/test.sh): builds a minimal OpenCV of the installed version (Debian's
 # source package of libopencv-dev, 4.6.0) with this repository's module as an extra module, so that
 # OpenCV's own Python generator makes cv2.resection, then runs the Python suite test/python/

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Configure and build the standalone project.
 #   scripts/build.sh [BUILD_DIR] [extra cmake -D options...]
 # BUILD_DIR defaults to $BUILD_DIR or build/ (relative to the repository root). Uses Ninja and

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Installs what is needed, builds, and runs the space resection of Zeng & Wang (1992) on the
 # paper's own Aachen example (test/data/zeng_wang_1992_examples.json), then the block orientation
 # of Hattori & Seki on the synthetic calibration block of their Fig. 1 (generated in the sample)

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Fuzzes the public API (issue 11): builds build-fuzz/ with clang-14 (library with
 # -fsanitize=fuzzer-no-link,address,undefined), runs the libFuzzer target resection_fuzz for a
 # bounded time on a corpus seeded from test/fuzz/regressions/, then the standalone seeded driver

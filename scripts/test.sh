@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Installs what is needed, builds everything and runs every test; exits non-zero on any failure.
 #   scripts/test.sh              Release build in build/, all tests (unit, packaging, sample, perf smoke),
 #                                the pytest suite, and the suite in a fresh venv after `pip install .`

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # ThreadSanitizer run of the concurrency tests: the robust front ends (solvePnPRansac,
 # findRelativeOrientation) on four threads at once with the same seed and data (bit-identical
 # results expected), the thread-parallel PnP sweep, and the termination guards (std::async).

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # GoogleTest suite: one executable from every test/test_*.cpp, each test registered with ctest.
 file(GLOB RESECTION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 file(GLOB RESECTION_TEST_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/common/*.hpp")

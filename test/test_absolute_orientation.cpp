@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Absolute orientation (opencv2/resection/absolute.hpp, src/absolute_orientation_core.*): random
 // similarities with known truth (noise-free: exact to ~1e-12), 3 points and coplanar sets (where
 // the paper's eqs. 31-32 fail), a mirrored model (proper R + reflection flag), UTM-sized offsets

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Rotation angles with the adaptive order of Hattori & Seki 4.(3) (opencv2/resection/angles.hpp,
 // doc/angles.md): the three orders against matrices built independently (cv::Rodrigues, the
 // formulas of the header), round trips of 10^6 uniform rotations, the 0.8 switch points, the 24

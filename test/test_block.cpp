@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Block orientation (block.hpp): the real DBAT calibration block, with and without its control
 // points, and the synthetic calibration block of Hattori & Seki 5.(2).
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Block files (opencv2/resection/block_io.hpp, doc/block_io.md): the block file and the result file
 // round trip through YAML and JSON; bad files are rejected naming the file, the key and the value;
 // the COLMAP text model parses back (a small parser here) with consistent ids, quaternions that give

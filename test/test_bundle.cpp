@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // adjustBundle() (bundle.hpp): the self-calibrating bundle adjustment on the synthetic calibration
 // block of Hattori & Seki (Table 2's interior orientation as the truth, test/common/
 // calibration_block.hpp) and on the real DBAT block (../shared/data/dbat_camcal, skipped when

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The interior orientation of the bundle adjustment (opencv2/resection/bundle.hpp,
 // src/bundle_camera.cpp, src/bundle_model.hpp): Brown's model of Hattori & Seki eq. 36 and its
 // conversion to and from OpenCV's camera model.

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // adjustBundle() against cv::calibrateCamera on real images: the 13 chessboard views of Debian's
 // opencv-doc package (/usr/share/doc/opencv-doc/examples/data/left01.jpg .. left14.jpg; skipped when
 // absent), corners by cv::findChessboardCorners + cv::cornerSubPix, the board (9 x 6 corners, unit

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The files of the bundle adjustment (bundle_io.hpp): the result report read back with
 // cv::FileStorage holds every output of adjustBundle() and OpenCV's form of each camera; the COLMAP
 // model of the adjusted block parses back to the same cameras, orientations and tracks, with

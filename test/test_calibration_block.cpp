@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The synthetic camera-calibration block of Hattori & Seki 5.(2) (test/common/calibration_block.hpp,
 // doc/calibration_block.md): the generator against independent computations.
 //  - projection: noise-free, no distortion: every observation equals cv::projectPoints of the truth

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The approximate solutions of noisy data (core::solveP3PZengWangApproximate, P3PParams) and the
 // conditioning figure of every solution (P3PSolution::conditioning, ExteriorOrientation::
 // conditioning): on the synthetic families of test/common/p3p_instances.hpp, whose truth is known.

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Accepted input layouts and types of cv::resection::solveP3P / spaceResection, output layouts,
 // and the errors for bad input.
 #include <gtest/gtest.h>

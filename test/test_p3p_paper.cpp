@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The examples of Zeng & Wang (1992): the RWTH Aachen resection (Tables 1-4, eq. 66) and the
 // tetrahedron of Fig. 5 (Tables 5-6, eqs. 63-65). Golden values: test/data/zeng_wang_1992_examples.json
 // ("published_*": the printed digits; "computed_reference": an independent double-precision

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Randomised noise-free P3P tests: the Zeng-Wang solver (cv::resection::solveP3P, spaceResection and
 // the kernel core::solveP3PZengWang) on the synthetic families of test/common/p3p_instances.hpp,
 // compared with cv::solveP3P (SOLVEPNP_P3P, SOLVEPNP_AP3P) and OpenGV (p3p_kneip, p3p_gao).

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The robust pose of issue 3: cv::resection::solvePnPRansac (Zeng-Wang P3P in the Fischler-Bolles
 // RANSAC engine of src/ransac.hpp) on the seeded scenes of test/common/pnp_scenes.hpp (3,000
 // points, 0.15 px Gaussian noise on the inliers, outliers uniform in the 640 x 480 image), and the

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The positive real roots of eq. 21's quartic (core::positiveQuarticRoots): quartics built from
 // known roots, including the cases where Ferrari's formulas lose roots (double and clustered
 // roots, a vanishing leading or trailing coefficient, large coefficient ratios); and its near-roots

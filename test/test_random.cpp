@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The sampler's generator (src/random.hpp): SplitMix64 and Lemire's bounded draw, against constants
 // of the published algorithms, so that "same seed, same answer" holds on every platform.
 //

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The generic RANSAC engine (src/ransac.hpp): its Fischler-Bolles stopping bound against the
 // exact probability of an outlier-free sample drawn without replacement, and, through the engine
 // itself on a toy estimator, that the loop keeps drawing until an outlier-free sample has been

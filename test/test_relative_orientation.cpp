@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Hattori-Seki relative orientation (opencv2/resection/relative.hpp, src/eight_point_core.*):
 // conversions, the kernels, the shared examples (test/data/examples_ro_p4p.json), noise-free and
 // noisy synthetic pairs of test/common/stereo_pairs.hpp against cv::findEssentialMat (5-point) +

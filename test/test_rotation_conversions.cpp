@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Pope parameters (eq. 38), rotation matrices and OpenCV rvec/tvec: round trips, the conventions
 // of doc/p3p.md (Conventions), and accuracy near 0 and 180 degrees where cv::Rodrigues loses digits.
 #include <gtest/gtest.h>

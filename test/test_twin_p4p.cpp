@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The Grafarend-Shan twin P4P (opencv2/resection/intersection.hpp): the corrected Box 2.3-2.5
 // against the definitions and an independent literal implementation, the golden cases of
 // test/data/examples_ro_p4p.json, noise-free random scenes of test/common/twin_p4p_scenes.hpp

@@ -1,4 +1,5 @@
-// This file is part of the resection module programs.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // resection_block: orients a block of photographs from its image points (cv::resection::orientBlock,
 // Hattori & Seki 4.) and writes the approximations; with --adjust it goes on to the
 // self-calibrating bundle adjustment (cv::resection::adjustBundle, eq. 36) and writes its report.

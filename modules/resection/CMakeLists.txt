@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # The resection module. Two ways in:
 #  - inside an OpenCV source build (cmake -DOPENCV_EXTRA_MODULES_PATH=<repo>/modules <opencv>):
 #    OpenCV's own module machinery, which also generates cv2.resection from the CV_EXPORTS_W API;

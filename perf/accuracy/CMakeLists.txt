@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # The accuracy suite (issue 7): accuracy_p3p runs every P3P solver beside its peers on the same
 # large instance sets and writes CSV + Markdown tables; plot_accuracy.py draws the PNGs and
 # run.sh does both into doc/accuracy/. Not part of the default tests: ctest only gets a smoke run

@@ -1,4 +1,5 @@
-// This file is part of the resection module accuracy suite (issue 7, "Accuracy suite").
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // Helpers shared by accuracy_p3p, accuracy_relative and accuracy_intersection: quantiles, number
 // formatting for the tables, the command line options every program takes, output files, wall

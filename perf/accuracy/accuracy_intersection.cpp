@@ -1,4 +1,5 @@
-// This file is part of the resection module accuracy suite (issue 7, "Accuracy suite").
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // Intersection: the Grafarend-Shan twin P4P (cv::resection::intersectTwinP4P, its three methods)
 // beside cv::triangulatePoints on the SAME scenes of test/common/twin_p4p_scenes.hpp (close-range

@@ -1,4 +1,5 @@
-// This file is part of the resection module accuracy suite (issue 7, "Accuracy suite").
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // Every P3P solver of the module beside its peers on the SAME large instance sets of
 // test/common/p3p_instances.hpp, in one run; writes CSV + Markdown tables and the data of the

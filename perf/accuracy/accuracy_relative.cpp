@@ -1,4 +1,5 @@
-// This file is part of the resection module accuracy suite (issue 7, "Accuracy suite").
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // Relative orientation: cv::resection::relativeOrientation (Hattori-Seki eight-point coplanarity,
 // refined, cheirality selection) beside OpenGV eightpt, cv::findFundamentalMat FM_8POINT and

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Plots of the P3P accuracy suite (perf/accuracy/accuracy_p3p.cpp) and the refresh of doc/accuracy.md.
 
 Usage (Debian's interpreter, which has numpy; matplotlib is the package python3-matplotlib):

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # The accuracy suite in one command: builds accuracy_p3p, accuracy_relative and
 # accuracy_intersection, runs them on the full sets (P3P: 10^6 General instances per noise level,
 # 10^5 per degenerate family, 2x10^4 per danger-cylinder row; relative orientation: 2,000 pairs per

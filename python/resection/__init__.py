@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """resection: closed-form photogrammetric orientation (cv::resection) for Python.
 
 Zeng-Wang P3P, its RANSAC PnP, Hattori-Seki relative orientation, the Grafarend-Shan twin P4P and

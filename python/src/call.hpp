@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Shared by the binding files of the extension: one overload call (cv2's argument binding and
 // conversions, outputs by name), the GIL-free C++ call, the conversions of wrapped struct vectors,
 // and the tables of per-function implementations (module.cpp checks them against the headers).

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Python <-> OpenCV conversions following OpenCV 4.6's cv2 rules (see convert.hpp).
 #include "convert.hpp"
 

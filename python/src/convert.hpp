@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Python <-> OpenCV conversions with the rules of OpenCV 4.6's own bindings (cv2), so that the
 // standalone `resection` module accepts and returns exactly what `cv2.resection` does.
 // Reference: opencv-4.6.0/modules/python/src2/cv2_convert.{hpp,cpp}, cv2_numpy.hpp (behaviour

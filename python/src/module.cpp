@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The standalone Python extension `resection._resection` (re-exported by the package `resection`):
 // every public function and struct of cv::resection with the calling convention of OpenCV's own
 // generated bindings (cv2.resection), so one Python program runs against either.

@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The functions of the bundle adjustment (bundle.hpp, bundle_io.hpp), bound as module.cpp and module_block.cpp
 // bind the others: each overload converts its arguments in C++ declaration order (as cv2 does),
 // calls the C++ function without the GIL and stores its outputs by name; the order of the

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Opt-in cross-check: the same calls (mostly bad input) through `resection` and `cv2.resection`
 (an OpenCV built with this module on sys.path) must raise the same exception type with the same
 message, or return results with the same repr. Exit status 1 on any difference.

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Cross-check of the standalone bindings against OpenCV's own generator (opt-in, needs an OpenCV
 build with this module, e.g. scripts/build-opencv-with-resection.sh): every function's docstring
 (signature lines + Doxygen text) and its number of variants (overloads x Mat/UMat) must be equal.

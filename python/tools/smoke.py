@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Smoke check of the extension: the Aachen example of Zeng & Wang (1992), as samples/aachen_resection
 prints it. Usage: /usr/bin/python3 python/tools/smoke.py [test/data/zeng_wang_1992_examples.json]"""
 import json, os, sys

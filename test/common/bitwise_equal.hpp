@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Bit-for-bit comparison of results (determinism across runs and threads).
 #ifndef RESECTION_TEST_BITWISE_EQUAL_HPP
 #define RESECTION_TEST_BITWISE_EQUAL_HPP

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The synthetic camera-calibration block of Hattori & Seki (1993), 5.(2), Fig. 1, Fig. 5, Table 2:
 // the test, benchmark and sample data of the block orientation. Header-only, OpenCV core only (no

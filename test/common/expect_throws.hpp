@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Shared test helper: a call that must throw a cv::Exception of a given code whose message
 // contains a fragment (the argument and the offending value).
 #ifndef RESECTION_TEST_EXPECT_THROWS_HPP

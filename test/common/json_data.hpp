@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Reading the golden JSON files of test/data with cv::FileStorage.
 #ifndef RESECTION_TEST_JSON_DATA_HPP
 #define RESECTION_TEST_JSON_DATA_HPP

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The one seeded generator of synthetic P3P problems shared by the tests and the benchmarks.
 // Header-only; no global state: every instance is a pure function of (family, seed, index[, options]),

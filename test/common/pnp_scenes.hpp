@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The seeded generator of robust-PnP scenes (many 3D-2D correspondences, a known share of them
 // outliers) shared by test/test_pnp_ransac.cpp and perf/perf_pnp_ransac.cpp. Header-only, no global

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The one seeded generator of synthetic stereo pairs for the relative orientation, shared by the
 // tests and the benchmarks. Header-only; no global state: every pair is a pure function of

@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Files of the tests: a fresh temporary directory per test, reading and writing a whole file, and
 // running the program resection_block (RESECTION_BLOCK_APP, when it is built).
 #ifndef RESECTION_TEST_TEST_FILES_HPP

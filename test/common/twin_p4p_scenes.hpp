@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The one seeded generator of synthetic twin P4P problems (Grafarend & Shan 1997) shared by
 // test/test_twin_p4p.cpp and perf/perf_twin_p4p.cpp. Header-only, no global state: a scene is a

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # A downstream project: uses the installed resection module through its CMake package only.
 cmake_minimum_required(VERSION 3.25)
 project(resection_consumer LANGUAGES CXX)

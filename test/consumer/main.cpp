@@ -1,3 +1,5 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Links the installed opencv_resection and calls one exported function.
 #include <opencv2/resection.hpp>
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # cmake -P script behind the ctest test `consumer_project` (see test/CMakeLists.txt):
 #  1. cmake --install the build tree RESECTION_BUILD_DIR into a scratch prefix;
 #  2. check that the installed package needs neither Eigen nor OpenGV;

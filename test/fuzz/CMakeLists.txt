@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 # Fuzzer of the public API (issue 11): one structured generator + oracle (resection_fuzz_core),
 # two front ends over it:
 #  - resection_fuzz_random: standalone, seeded (splitmix64), any compiler; forked runner with a

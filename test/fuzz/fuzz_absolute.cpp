@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of absolute.hpp (estimateSimilarity3D, estimateSimilarity3DRansac, both overloads
 // each) and angles.hpp (rotationToAngles, anglesToRotation and their OpenCV forms).
 #include <opencv2/calib3d.hpp>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Argument builders of the fuzzer: input arrays in every layout, output objects of every kind.
 #ifndef RESECTION_FUZZ_ARGS_HPP
 #define RESECTION_FUZZ_ARGS_HPP

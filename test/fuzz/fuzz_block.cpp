@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generator of block.hpp: orientBlock on small real blocks (cameras on a ring looking at a point
 // cloud, cv::projectPoints) and their hostile variants (layouts, depths, special values, duplicate
 // rows, bad indices and ids, degenerate geometry, camera lists of the wrong size, bad options and

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of the block stage: absolute.hpp, angles.hpp (fuzz_absolute.cpp), block.hpp
 // (fuzz_block.cpp), bundle.hpp (fuzz_bundle.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
 #ifndef RESECTION_FUZZ_BLOCK_HPP

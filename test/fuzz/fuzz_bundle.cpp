@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of bundle.hpp: interiorToOpenCV / interiorFromOpenCV on interior orientations and
 // OpenCV models from the tape (ordinary cameras, and every field out of its documented range), and
 // adjustBundle on small ring blocks with perturbed approximations and their hostile variants

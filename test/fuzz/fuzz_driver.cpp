@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Runner (child side: calls, watchdog, records) and supervisor (parent side: statistics, crash and
 // hang attribution, restarts) of resection_fuzz_random.
 #include "fuzz_driver.hpp"

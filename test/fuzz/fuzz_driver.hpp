@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The standalone driver (resection_fuzz_random): seeded tapes or tape files, a forked runner with
 // a watchdog thread, the supervisor that restarts it after a crash or a hang, and the statistics.
 #ifndef RESECTION_FUZZ_DRIVER_HPP

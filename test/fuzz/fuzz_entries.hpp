@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The fuzzed entry points (every CV_EXPORTS_W function of the four public headers) and the
 // helpers their generators share.
 #ifndef RESECTION_FUZZ_ENTRIES_HPP

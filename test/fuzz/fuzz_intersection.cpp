@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of intersection.hpp: knownPointDistances, the three twin P4P forms and
 // barycentricCoordinates.
 #include <cmath>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // resection_fuzz: the libFuzzer front end. The input is the tape; any finding aborts, so that
 // libFuzzer keeps the input (crash-*), and -timeout covers the hangs.
 #include <opencv2/core.hpp>

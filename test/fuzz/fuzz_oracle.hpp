@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The oracle of one fuzz call: what the generator knowingly built, how the call ended, findings.
 #ifndef RESECTION_FUZZ_ORACLE_HPP
 #define RESECTION_FUZZ_ORACLE_HPP

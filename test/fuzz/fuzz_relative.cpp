@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of relative.hpp: relativeOrientation (both overloads), its photogrammetric form,
 // and findRelativeOrientation (both overloads).
 #include <climits>

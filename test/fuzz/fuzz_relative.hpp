@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Helpers shared by the relative-orientation generators (fuzz_relative*.cpp).
 #ifndef RESECTION_FUZZ_RELATIVE_HPP
 #define RESECTION_FUZZ_RELATIVE_HPP

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Generators of the conversions of relative.hpp (relativeOrientationToRt,
 // relativeOrientationFromRt, relativeOrientationFromAngles), and the checks of a
 // RelativeOrientation.

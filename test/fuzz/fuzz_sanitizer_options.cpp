@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Sanitizer defaults of both front ends (the environment's ASAN_OPTIONS/UBSAN_OPTIONS override).
 // malloc_fill_byte=255: fresh heap blocks read as NaN doubles (and -1 integers), so a result
 // computed from uninitialised heap memory shows up as a NaN/Inf finding.

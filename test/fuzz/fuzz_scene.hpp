@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Valid random scenes for the fuzzer (points in front of one or two cameras, projected by a tiny
 // projector of our own) and their perturbations: scale, duplicates, collinear/coplanar points,
 // outliers, noise.

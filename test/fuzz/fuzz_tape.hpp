@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The byte tape every fuzz input is decoded from, and the splitmix64 generator.
 //
 // Stability contract (see README.md): a tape is read front to back, each read consuming a fixed

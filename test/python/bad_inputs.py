@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Bad-input cases of the Python suite, run in a child process (so a crash is a failed case).
 
     /usr/bin/python3 bad_inputs.py MODULE FIRST   (MODULE: resection | cv2.resection)

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """pytest configuration of the Python suite: the module under test and the C++ reference program.
 
 The suite runs against every module that is importable: the standalone pybind11 package

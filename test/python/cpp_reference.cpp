@@ -1,4 +1,5 @@
-// This file is part of the resection module tests.
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 //
 // The C++ side of the bit-for-bit comparison of test/python/test_resection.py: reads a list of
 // calls written by Python with cv::FileStorage (YAML; doubles as "%.16e", i.e. 17 significant

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Hostile inputs for every function of the module, run in child processes (issue 11).
 
     /usr/bin/python3 hostile_inputs.py MODULE I,J,K-L,...   (MODULE: resection | cv2.resection)

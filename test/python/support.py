@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Shared helpers of the Python test suite (test_resection.py) and perf/bench_python.py.
 
 - Which module is under test: the standalone pybind11 package `resection` or OpenCV's generated

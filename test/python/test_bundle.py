@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """The bundle adjustment's camera model from Python (bundle.hpp).
 
 The conversions between the interior orientation (Brown's model of Hattori & Seki eq. 36) and

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """Hostile inputs through numpy never crash the module (issue 11).
 
 For every function of the standalone module `resection` (enumerated from the module itself, each

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
 """The Python test suite of the resection module (issue 6).
 
 One file for both bindings: every test takes the `rs` fixture (conftest.py), which is the

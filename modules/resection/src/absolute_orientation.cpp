@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // cv:: entry points of the absolute orientation (absolute_orientation_core.cpp): argument checks
 // and conversions, the report, and the similarity estimator in the generic RANSAC engine.
 #include <algorithm>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Absolute orientation kernel (absolute_orientation_core.hpp): Hattori & Seki eqs. 24-32 with the
 // SVD of N and the determinant correction. Three passes over the points: the weighted centroids
 // (about a reference point, so that 1e6 offsets lose no digits), the scatter matrices of the

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Absolute orientation (Hattori & Seki 1993, section 4.(2), eqs. 24-32): the 3D similarity
 // object = scale * R * model + t from n >= 3 point pairs, weighted least squares. Pure Eigen, no
 // cv:: glue, no exceptions, no heap allocation in similarityFit. The paper's recipe (U from eig(N^T N), eq. 31,

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Rotation angles with the adaptive order of Hattori & Seki 4.(3); the decompositions are derived
 // in doc/angles.md (the matrices of the three orders, written out there).
 #include <cmath>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Rotation angles (Omega, Phi, Kappa) of a camera rotation in one of three multiplication orders,
 // with the adaptive choice of Hattori & Seki 4.(3); doc/angles.md derives every formula.
 //  - [omega] = Rx(-omega), [phi] = Ry(-phi), [kappa] = Rz(-kappa) (passive, as eq. 13);

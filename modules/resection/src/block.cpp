@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // orientBlock() (block.hpp): the whole procedure of Hattori & Seki 4., from the observations to
 // the approximations of every photograph and point in the datum frame.
 #include "precomp.hpp"

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // A photograph joins the unified model (Hattori & Seki 4.(1)): as an independent model with an
 // oriented photograph, connected through the common points by a 3D similarity (4.(2), eqs.
 // 24-32), or by a space resection on the model points; the better fit is kept.

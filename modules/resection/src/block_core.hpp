@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The internals of orientBlock() (block.hpp): the tracks of the observations, the unified model
 // being built, and the geometric steps of the procedure (Hattori & Seki 4.). Internal frame: any
 // right-handed frame; poses x_cam = R (X - C) in OpenCV camera axes; pixels as measured.

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The shared internals of the block files (block_io_detail.hpp): names, error context, the
 // readers and checkers of scalars and tables, the cameras, the file opening.
 #include "block_io_detail.hpp"

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The shared internals of the block files (block_io.hpp, doc/block_io.md): the block file
 // (block_io.cpp), the result file (block_result_io.cpp), the COLMAP model (colmap_export.cpp) and
 // the files of the bundle adjustment (bundle_io.cpp).

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Independent models of orientBlock(): the relative orientation of a pair of photographs
 // (Hattori & Seki 3., eight-point method in RANSAC), with every candidate of a rank-deficient
 // (planar) system, for the block to tell apart.

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The stages of orientBlock() (Hattori & Seki 4.(1)): the reference model, the connection of
 // independent models and the resection of photographs into the unified model, the refinement.
 #include "precomp.hpp"

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The stages of orientBlock() (block.hpp), Hattori & Seki 4.: the reference model, the photographs
 // joining it (model connection or resection), the refinement rounds and the datum.
 #ifndef OPENCV_RESECTION_BLOCK_PROCEDURE_HPP

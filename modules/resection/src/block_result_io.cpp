@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The result file of the block orientation (block_io.hpp, doc/block_io.md): the oriented
 // photographs, the placed points and the report in and out (cv::FileStorage YAML/JSON).
 // Every error names the function, the file (or argument), the key and the offending value.

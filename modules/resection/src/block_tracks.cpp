@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The inputs of orientBlock(): observations grouped into tracks, cameras; the model container.
 #include "precomp.hpp"
 

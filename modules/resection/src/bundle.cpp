@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // adjustBundle() (bundle.hpp): the self-calibrating bundle adjustment from the block's
 // approximations; the statistics of the result (sigma0, standard deviations, correlations,
 // outliers) and the angles of the adaptive order.

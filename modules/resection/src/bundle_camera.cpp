@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The interior orientation (bundle.hpp): Brown's model of eq. 36 and its conversion to and from
 // OpenCV's camera model (doc/bundle_adjustment.md, "Conversion to OpenCV's model").
 #include "precomp.hpp"

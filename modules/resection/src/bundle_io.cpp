@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The files of the bundle adjustment (bundle_io.hpp, doc/block_io.md): the result report and the
 // COLMAP model of an adjusted block. Every error names the argument and the offending value.
 #include "precomp.hpp"

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The observation equation of the bundle adjustment (bundle.hpp): Brown's correction of the
 // measured image coordinates (Hattori & Seki eq. 36, with K3 and Fraser's affinity B1 and shear
 // B2) and the collinearity condition, templated on the scalar so that Ceres' automatic

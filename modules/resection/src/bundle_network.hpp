@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // From adjustBundle()'s inputs to the Network of the solver: which photographs and points take
 // part, the datum (control, minimal constraints, free network) and the redundancy.
 #ifndef OPENCV_RESECTION_BUNDLE_NETWORK_HPP

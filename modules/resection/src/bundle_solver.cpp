@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The bundle adjustment on Ceres: one residual block per image point (eq. 36 + collinearity,
 // automatic derivatives), Levenberg-Marquardt with the Schur complement, and the covariance of
 // the unknowns. Compiled only with Ceres (RESECTION_HAVE_CERES).

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The bundle adjustment between the glue (bundle.cpp) and Ceres (bundle_solver.cpp): the
 // unknowns and observations as plain data, so that only bundle_solver.cpp sees Ceres.
 #ifndef OPENCV_RESECTION_BUNDLE_SOLVER_HPP

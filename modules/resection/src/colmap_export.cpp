@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The COLMAP text model (cameras.txt, images.txt, points3D.txt) of the oriented photographs of a
 // block (block_io.hpp, doc/block_io.md). Every error names the argument and the offending value.
 #include <algorithm>

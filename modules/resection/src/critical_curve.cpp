@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The critical curve of space resection (Zeng & Wang 1992, eqs. 56-62): image points whose rays
 // under two solutions are coplanar with the base, so that a fourth control point seen there may
 // fit both solutions.

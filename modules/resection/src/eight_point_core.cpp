@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Hattori & Seki (1993), section 3: relative orientation of one pair of photographs. Equation
 // numbers are the paper's; the corrections of the printed equations are those of doc/
 // relative_orientation.md (eq. 3: "p2 x1 x2" is p2 x1 y2; eq. 5: sum of the nine squares = 2;

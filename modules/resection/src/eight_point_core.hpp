@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The Hattori-Seki relative orientation kernels (Hattori & Seki 1993, section 3): the linear
 // eight-point coplanarity step, the eigenvector candidates under the y-parallax threshold, the
 // decomposition into the photogrammetric angles (eq. 13), the rigorous refinement and the

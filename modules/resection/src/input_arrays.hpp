@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Reading and checking the InputArray arguments and writing the OutputArray results of the public
 // functions. The supported range, stated once: every coordinate, camera-matrix entry and principal
 // distance is finite with magnitude at most kMaxMagnitude (1e150), focal lengths and principal

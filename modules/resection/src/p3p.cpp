@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // cv:: entry points of the Zeng-Wang space resection: argument checks and conversions around the
 // kernel of zeng_wang_p3p_core.cpp, the fourth-point check and the outputs.
 #include <algorithm>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Robust pose: the Zeng-Wang P3P as the minimal solver of the generic RANSAC engine (ransac.hpp),
 // samples of three, the fourth-point check of Zeng & Wang / Fischler & Bolles as a selection among
 // the P3P's solutions, MSAC scoring with SPRT early rejection, local optimisation and a final

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Pope parameters (d, a, b, c) and rotation vectors, in Eigen (shared by the kernels and the glue).
 #ifndef OPENCV_RESECTION_POPE_HPP
 #define OPENCV_RESECTION_POPE_HPP

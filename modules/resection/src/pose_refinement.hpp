@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Nonlinear least-squares refinement of a camera pose on reprojection errors (Levenberg-Marquardt
 // on the six pose parameters). Pure Eigen kernel, no allocation.
 #ifndef OPENCV_RESECTION_POSE_REFINEMENT_HPP

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Positive real roots of a quartic, robust to a vanishing leading coefficient, to clustered and
 // to double roots.
 #ifndef OPENCV_RESECTION_QUARTIC_HPP

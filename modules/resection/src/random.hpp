@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The sampler's random numbers, fully specified so that a seed gives the same draws with every
 // compiler and standard library (std::uniform_int_distribution is implementation-defined:
 // libstdc++, libc++ and MSVC map the same engine output to different integers).

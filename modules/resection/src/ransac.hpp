@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // A generic RANSAC engine (Fischler & Bolles 1981) with MSAC scoring, Wald's sequential
 // probability ratio test (SPRT; Matas & Chum 2005, Chum & Matas 2008) for the early rejection of
 // bad models, and local optimisation. The loop knows nothing of geometry: the model fitting is a

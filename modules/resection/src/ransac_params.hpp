@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The public RANSAC parameters and report (opencv2/resection/robust.hpp) at the boundary of the
 // generic engine (ransac.hpp): one validation and one conversion for every robust front end.
 #ifndef OPENCV_RESECTION_RANSAC_PARAMS_HPP

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // cv:: entry points of the Hattori-Seki relative orientation (eight_point_core.cpp): argument
 // checks and conversions (pixels -> normalised photogrammetric coordinates, x right, y up), the
 // eight-point estimator of the generic RANSAC engine (ransac.hpp), and the conversions between

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Pope parameters, rotation matrices and OpenCV rvec/tvec (the one boundary between the
 // photogrammetric and the OpenCV camera frames: F = diag(1, -1, -1)).
 #include <cmath>

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // cv:: entry points of the Grafarend-Shan twin P4P (opencv2/resection/intersection.hpp): argument
 // checks and conversions to station-frame rays around the kernels of twin_p4p_core.cpp.
 #include <algorithm>

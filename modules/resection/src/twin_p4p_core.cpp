@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Grafarend & Shan (1997), "Closed form solution to the twin P4P or the combined three dimensional
 // resection-intersection problem in terms of Moebius barycentric coordinates", J. Geodesy 71.
 // Equation and box numbers refer to that paper; the corrected system is derived in doc/twin_p4p.md.

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The Grafarend-Shan (1997) twin P4P kernels: pure Eigen, no cv:: glue, no exceptions; no heap
 // allocation per unknown point (step one reserves one small vector for the P3P solutions). Equation and box numbers are the paper's; corrections are those of doc/twin_p4p.md.
 // Conventions: a station (camera or theodolite) frame is any right-handed frame with its origin at

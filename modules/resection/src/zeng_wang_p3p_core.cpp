@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Zeng & Wang (1992), "A General Solution of a Closed-Form Space Resection", PE&RS 58(3).
 // Equation numbers refer to that paper; the corrections are those of doc/p3p.md (Corrected
 // equations).

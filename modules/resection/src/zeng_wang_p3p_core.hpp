@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // The Zeng-Wang closed-form P3P kernel: pure Eigen, no cv:: glue, no exceptions, and no heap
 // allocation once the output vector has capacity for four more solutions.
 // Convention: Xc = R (X - station) in whatever camera frame the bearings are given in

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Included by OpenCV's Python bindings (modules/python/bindings collects misc/python/pyopencv_*.hpp
 // of every wrapped module into cv2.cpp); not part of the library and not used by the standalone build.
 #ifndef OPENCV_RESECTION_PYOPENCV_RESECTION_HPP

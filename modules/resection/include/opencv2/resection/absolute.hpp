@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once:
 //  - objectPoints_i ~ scale * R * modelPoints_i + t (Hattori & Seki eq. 24, X = S A X_M + B, with
 //    R = A and t = B): R maps model axes to object axes, a proper rotation (det R = +1) always;

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once (doc/angles.md):
 //  - Photogrammetric camera frame: image vector u = (x, y, -c), x right, y up. Elementary
 //    matrices are passive: [omega] = Rx(-omega), [phi] = Ry(-phi), [kappa] = Rz(-kappa), as in

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once:
 //  - Observations: rows (image index, point id, x, y) in pixels of the image as measured, x right,
 //    y down, origin at the top-left corner of the image (cv::FileStorage block files use the same).

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Files of the block orientation (doc/block_io.md has every key, unit and convention):
 //  - the block file (input): cv::FileStorage YAML or JSON (chosen by the file name, as
 //    cv::FileStorage does), keys `camera` or `cameras`, `images`, `observations`, optional

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once:
 //  - Observations, orientations, frames and angles: those of block.hpp (rows (image index, point
 //    id, x, y) in pixels, x right, y down, origin the top-left image corner; R world -> camera in

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Files of the bundle adjustment (doc/block_io.md, "The bundle result file" and "COLMAP model of
 // an adjusted block"): the result of adjustBundle() as a cv::FileStorage report (YAML or JSON),
 // with every camera also in OpenCV's form (camera_matrix, dist_coeffs), and the adjusted block as a

@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once:
 //  - R, t (OpenCV): x2 = R x1 + t between the OpenCV camera frames of image 1 and image 2
 //    (x right, y down, z forward), |t| = 1: the convention of cv::recoverPose.

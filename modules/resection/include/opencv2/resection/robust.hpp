@@ -1,4 +1,5 @@
-// This file is part of the resection module (OpenCV-contrib style).
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The resection authors.
 // Conventions, stated once:
 //  - rvec/tvec: x_cam = R(rvec) X + tvec, OpenCV camera frame (x right, y down, z forward).
 //  - Residuals and thresholds are reprojection errors in pixels (of the undistorted image).

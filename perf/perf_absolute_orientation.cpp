@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "absolute_orientation_core.hpp"
-#include "opencv2/resection/absolute.hpp"
+#include "opencv2/resection/absolute_orientation.hpp"
 #include "random.hpp"
 
 namespace {

@@ -49,7 +49,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/resection.hpp>
-#include <opencv2/resection/robust.hpp>
+#include <opencv2/resection/pnp_ransac.hpp>
 
 #if RESECTION_PERF_HAVE_OPENGV
 #include <opengv/absolute_pose/CentralAbsoluteAdapter.hpp>

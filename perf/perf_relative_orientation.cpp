@@ -61,7 +61,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "eight_point_core.hpp"
-#include "opencv2/resection/relative.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {

@@ -23,7 +23,7 @@
 #include "ratio_reporter.hpp"
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/resection/intersection.hpp>
+#include <opencv2/resection/twin_p4p.hpp>
 
 #include <cstdint>
 #include <vector>

@@ -10,10 +10,11 @@ set(_py_gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
 set(_py_pkg "${CMAKE_BINARY_DIR}/python/resection")
 set(_py_headers
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/p3p.hpp"
-    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/robust.hpp"
-    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/intersection.hpp"
-    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/relative.hpp"
-    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/absolute.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/ransac.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/pnp_ransac.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/twin_p4p.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/relative_orientation.hpp"
+    "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/absolute_orientation.hpp"
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/angles.hpp"
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/block.hpp"
     "${PROJECT_SOURCE_DIR}/modules/resection/include/opencv2/resection/block_io.hpp"

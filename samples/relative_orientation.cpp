@@ -16,7 +16,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "opencv2/resection/relative.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 
 namespace rs = cv::resection;
 

@@ -13,7 +13,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/resection.hpp>
-#include <opencv2/resection/robust.hpp>
+#include <opencv2/resection/pnp_ransac.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -85,16 +85,17 @@ void printInlierQuality(const Scene& s, const std::vector<int>& inliers)
     for (int i : inliers)
         right += s.correct[static_cast<size_t>(i)] ? 1 : 0;
     const int correct = static_cast<int>(std::count(s.correct.begin(), s.correct.end(), true));
-    std::printf("  inliers                    %d: %d of the %d right correspondences, %d wrong ones\n",
-                static_cast<int>(inliers.size()), right, correct,
-                static_cast<int>(inliers.size()) - right);
+    std::printf(
+        "  inliers                    %d: %d of the %d right correspondences, %d wrong ones\n",
+        static_cast<int>(inliers.size()), right, correct, static_cast<int>(inliers.size()) - right);
 }
 
 void printPoseError(const PoseError& e)
 {
-    std::printf("  pose error vs truth        rotation %.3g rad (%.4f deg), translation %.3g m, "
-                "camera centre %.3g m\n",
-                e.rotationRad, e.rotationRad * 180.0 / CV_PI, e.translation, e.station);
+    std::printf(
+        "  pose error vs truth        rotation %.3g rad (%.4f deg), translation %.3g m, "
+        "camera centre %.3g m\n",
+        e.rotationRad, e.rotationRad * 180.0 / CV_PI, e.translation, e.station);
 }
 
 }  // namespace
@@ -105,8 +106,9 @@ int main()
     const double outlierShare = 0.4, noisePx = 0.5;
     cv::RNG rng(20240611);
     const Scene scene = makeScene(count, outlierShare, noisePx, rng);
-    std::printf("Synthetic scene: %d correspondences, %.0f %% wrong, %.1f px noise on the right ones\n",
-                count, 100.0 * outlierShare, noisePx);
+    std::printf(
+        "Synthetic scene: %d correspondences, %.0f %% wrong, %.1f px noise on the right ones\n",
+        count, 100.0 * outlierShare, noisePx);
     std::printf("True pose: rvec = [%.6f %.6f %.6f], tvec = [%.6f %.6f %.6f]\n\n", scene.rvec[0],
                 scene.rvec[1], scene.rvec[2], scene.tvec[0], scene.tvec[1], scene.tvec[2]);
 
@@ -121,20 +123,24 @@ int main()
     std::vector<int> inliers;
     cv::TickMeter tm;
     tm.start();
-    const bool ok = cv::resection::solvePnPRansac(scene.objectPoints, scene.imagePoints, scene.K,
-                                                  cv::noArray(), rvec, tvec, inliers, params, report);
+    const bool ok =
+        cv::resection::solvePnPRansac(scene.objectPoints, scene.imagePoints, scene.K, cv::noArray(),
+                                      rvec, tvec, inliers, params, report);
     tm.stop();
-    std::printf("cv::resection::solvePnPRansac (threshold %.1f px, confidence %.3f, seed %lld): %s in "
-                "%.2f ms\n",
-                params.threshold, params.confidence, static_cast<long long>(params.seed),
-                ok ? "pose found" : "NO POSE", tm.getTimeMilli());
+    std::printf(
+        "cv::resection::solvePnPRansac (threshold %.1f px, confidence %.3f, seed %lld): %s in "
+        "%.2f ms\n",
+        params.threshold, params.confidence, static_cast<long long>(params.seed),
+        ok ? "pose found" : "NO POSE", tm.getTimeMilli());
     std::printf("  report.success             %s\n", report.success ? "true" : "false");
     std::printf("  report.iterations          %d samples drawn (cap %d)\n", report.iterations,
                 params.maxIterations);
-    std::printf("  report.degenerateSamples   %d rejected before solving\n", report.degenerateSamples);
-    std::printf("  report.modelsScored        %d models scored on all points (the fourth-point check "
-                "rejected the rest)\n",
-                report.modelsScored);
+    std::printf("  report.degenerateSamples   %d rejected before solving\n",
+                report.degenerateSamples);
+    std::printf(
+        "  report.modelsScored        %d models scored on all points (the fourth-point check "
+        "rejected the rest)\n",
+        report.modelsScored);
     std::printf("  report.localOptimizations  %d\n", report.localOptimizations);
     std::printf("  report.inlierCount         %d\n", report.inlierCount);
     std::printf("  report.rmsError            %.4f px (RMS reprojection error of the inliers)\n",
@@ -155,8 +161,8 @@ int main()
     std::vector<int> inliersCv;
     tm.reset();
     tm.start();
-    const bool okCv = cv::solvePnPRansac(scene.objectPoints, scene.imagePoints, scene.K, cv::noArray(),
-                                         rvecCv, tvecCv, false, params.maxIterations,
+    const bool okCv = cv::solvePnPRansac(scene.objectPoints, scene.imagePoints, scene.K,
+                                         cv::noArray(), rvecCv, tvecCv, false, params.maxIterations,
                                          static_cast<float>(params.threshold), params.confidence,
                                          inliersCv, cv::SOLVEPNP_P3P);
     tm.stop();

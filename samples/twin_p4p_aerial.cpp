@@ -13,7 +13,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/resection.hpp>
-#include <opencv2/resection/intersection.hpp>
+#include <opencv2/resection/twin_p4p.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Absolute orientation (opencv2/resection/absolute.hpp, src/absolute_orientation_core.*): random
+// Absolute orientation (opencv2/resection/absolute_orientation.hpp, src/absolute_orientation_core.*): random
 // similarities with known truth (noise-free: exact to ~1e-12), 3 points and coplanar sets (where
 // the paper's eqs. 31-32 fail), a mirrored model (proper R + reflection flag), UTM-sized offsets
 // with mm noise, weights, degenerate sets, bad input, 20 % blunders with the RANSAC variant, and
@@ -39,7 +39,7 @@
 #include <vector>
 
 #include "absolute_orientation_core.hpp"
-#include "opencv2/resection/absolute.hpp"
+#include "opencv2/resection/absolute_orientation.hpp"
 #include "random.hpp"
 
 namespace {

@@ -427,7 +427,7 @@ TEST(RotationAngles, OpenCvRotationIsFMTransposed)
 
 TEST(RotationAngles, RelativeOrientationRIsR2R1Transposed)
 {
-    // relative.hpp: m = [phi1][kappa1] = order 0 with Omega = 0, n = [omega2][phi2][kappa2];
+    // relative_orientation.hpp: m = [phi1][kappa1] = order 0 with Omega = 0, n = [omega2][phi2][kappa2];
     // its R = F n^T m F is R2 R1^T for the cameras R1 = F m^T, R2 = F n^T of this header.
     Rng rng(9);
     for (int i = 0; i < 100; ++i)

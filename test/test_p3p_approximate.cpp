@@ -27,8 +27,8 @@
 #include <limits>
 #include <vector>
 
+#include "p3p_core.hpp"
 #include "p3p_instances.hpp"
-#include "zeng_wang_p3p_core.hpp"
 
 namespace {
 

@@ -49,8 +49,8 @@
 #include <string>
 #include <vector>
 
+#include "p3p_core.hpp"
 #include "p3p_instances.hpp"
-#include "zeng_wang_p3p_core.hpp"
 
 namespace {
 
@@ -83,7 +83,8 @@ Eigen::Vector3d vec3FromMat(const cv::Mat& m)
     return Eigen::Vector3d(d.at<double>(0), d.at<double>(1), d.at<double>(2));
 }
 
-std::vector<Pose> posesFromRvecs(const std::vector<cv::Mat>& rvecs, const std::vector<cv::Mat>& tvecs)
+std::vector<Pose> posesFromRvecs(const std::vector<cv::Mat>& rvecs,
+                                 const std::vector<cv::Mat>& tvecs)
 {
     std::vector<Pose> poses;
     for (size_t i = 0; i < rvecs.size() && i < tvecs.size(); ++i)
@@ -184,8 +185,8 @@ SolveResult solveOpenCV(const Instance& in, int flags)
     try
     {
         std::vector<cv::Mat> rvecs, tvecs;
-        cv::solveP3P(objectPointsCv(in), imagePointsCv(in), cameraMatrixCv(in), cv::noArray(), rvecs,
-                     tvecs, flags);
+        cv::solveP3P(objectPointsCv(in), imagePointsCv(in), cameraMatrixCv(in), cv::noArray(),
+                     rvecs, tvecs, flags);
         res.poses = posesFromRvecs(rvecs, tvecs);
     }
     catch (const cv::Exception& e)
@@ -208,8 +209,8 @@ SolveResult solveOpenGV(const Instance& in, bool gao)
         points.push_back(in.X.col(i));
     }
     opengv::absolute_pose::CentralAbsoluteAdapter adapter(bearings, points);
-    const opengv::transformations_t T = gao ? opengv::absolute_pose::p3p_gao(adapter)
-                                            : opengv::absolute_pose::p3p_kneip(adapter);
+    const opengv::transformations_t T =
+        gao ? opengv::absolute_pose::p3p_gao(adapter) : opengv::absolute_pose::p3p_kneip(adapter);
     for (const auto& Tk : T)
     {
         if (!Tk.allFinite())
@@ -234,8 +235,10 @@ NamedSolver oursCorePg() { return {"ours core (x,y,-f rays)", solveOursCorePhoto
 
 std::vector<NamedSolver> peers()
 {
-    return {{"cv::solveP3P SOLVEPNP_P3P", [](const Instance& in) { return solveOpenCV(in, cv::SOLVEPNP_P3P); }},
-            {"cv::solveP3P SOLVEPNP_AP3P", [](const Instance& in) { return solveOpenCV(in, cv::SOLVEPNP_AP3P); }},
+    return {{"cv::solveP3P SOLVEPNP_P3P",
+             [](const Instance& in) { return solveOpenCV(in, cv::SOLVEPNP_P3P); }},
+            {"cv::solveP3P SOLVEPNP_AP3P",
+             [](const Instance& in) { return solveOpenCV(in, cv::SOLVEPNP_AP3P); }},
             {"opengv p3p_kneip", [](const Instance& in) { return solveOpenGV(in, false); }},
             {"opengv p3p_gao", [](const Instance& in) { return solveOpenGV(in, true); }}};
 }
@@ -254,10 +257,10 @@ struct Outcome
 {
     bool threw = false;
     int count = 0;
-    bool duplicate = false;       // two returned solutions within kDuplicateDistance
-    double best = kInf;           // best error (by the chosen measure) over the solutions
-    double bestAngle = kInf;      // rotation error of that solution
-    double worstResidual = 0.0;   // largest residual over the returned solutions
+    bool duplicate = false;      // two returned solutions within kDuplicateDistance
+    double best = kInf;          // best error (by the chosen measure) over the solutions
+    double bestAngle = kInf;     // rotation error of that solution
+    double worstResidual = 0.0;  // largest residual over the returned solutions
 };
 
 Outcome evaluate(const Instance& in, const SolveResult& r, Measure m)
@@ -292,7 +295,8 @@ double quantile(std::vector<double> v, double q)
 {
     if (v.empty())
         return std::numeric_limits<double>::quiet_NaN();
-    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+    const size_t k =
+        std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
     return v[k];
 }
@@ -303,10 +307,10 @@ struct Stats
     std::string name;
     size_t instances = 0, found = 0, threw = 0, badResidual = 0, solutions = 0;
     size_t tooMany = 0, duplicated = 0;  // more than 4 solutions; two (nearly) equal solutions
-    std::vector<double> bestErrors;   // best error per instance (inf when nothing returned)
+    std::vector<double> bestErrors;      // best error per instance (inf when nothing returned)
     std::vector<double> angleErrors;  // rotation error of the best solution, found instances only
     double worstResidual = 0.0;
-    std::vector<size_t> missed;       // instance indices not found
+    std::vector<size_t> missed;  // instance indices not found
     std::vector<size_t> badResidualAt, tooManyAt, duplicatedAt;
 
     void add(size_t index, const Outcome& o, double tolerance, double residualLimit)
@@ -340,18 +344,22 @@ struct Stats
         }
     }
 
-    double rate() const { return instances ? static_cast<double>(found) / static_cast<double>(instances) : 0.0; }
+    double rate() const
+    {
+        return instances ? static_cast<double>(found) / static_cast<double>(instances) : 0.0;
+    }
 
     std::string summary() const
     {
         std::ostringstream os;
         os << std::setprecision(3);
-        os << std::left << std::setw(30) << name << std::right << " found " << found << "/" << instances
-           << " (" << std::fixed << std::setprecision(4) << 100.0 * rate() << " %)"
-           << std::defaultfloat << std::setprecision(3) << ", median err " << quantile(bestErrors, 0.5)
-           << ", p99 " << quantile(bestErrors, 0.99) << ", max " << quantile(bestErrors, 1.0)
-           << ", median rot " << quantile(angleErrors, 0.5) << " rad"
-           << ", sols/inst " << (instances ? static_cast<double>(solutions) / static_cast<double>(instances) : 0.0)
+        os << std::left << std::setw(30) << name << std::right << " found " << found << "/"
+           << instances << " (" << std::fixed << std::setprecision(4) << 100.0 * rate() << " %)"
+           << std::defaultfloat << std::setprecision(3) << ", median err "
+           << quantile(bestErrors, 0.5) << ", p99 " << quantile(bestErrors, 0.99) << ", max "
+           << quantile(bestErrors, 1.0) << ", median rot " << quantile(angleErrors, 0.5) << " rad"
+           << ", sols/inst "
+           << (instances ? static_cast<double>(solutions) / static_cast<double>(instances) : 0.0)
            << ", worst residual " << worstResidual;
         if (threw)
             os << ", threw " << threw;
@@ -373,7 +381,8 @@ void printStats(const std::string& context, const Stats& s)
         if (!std::isalnum(static_cast<unsigned char>(c)))
             c = '_';
     ::testing::Test::RecordProperty(key + "_rate", std::to_string(s.rate()));
-    ::testing::Test::RecordProperty(key + "_median_error", std::to_string(quantile(s.bestErrors, 0.5)));
+    ::testing::Test::RecordProperty(key + "_median_error",
+                                    std::to_string(quantile(s.bestErrors, 0.5)));
 }
 
 // The reproduction of a miss, for the failure message.
@@ -451,8 +460,8 @@ void noteFailures(Failures& f, const Instance& in, const SolveResult& r, const O
         f.note("exception", in, r);
 }
 
-constexpr double kPoseTolerance = 1e-6;      // the brief's ||dR||_F + ||dt|| bound
-constexpr double kResidualLimit = 1e-6;      // rad; see the file comment
+constexpr double kPoseTolerance = 1e-6;  // the brief's ||dR||_F + ||dt|| bound
+constexpr double kResidualLimit = 1e-6;  // rad; see the file comment
 constexpr double kRequiredGeneralRate = 0.99999;
 
 // ================================================================================================
@@ -473,7 +482,8 @@ TEST(P3PInstances, EveryFamilyIsConsistentAndDeterministic)
             ASSERT_EQ(in.uv, again.uv);
             ASSERT_NEAR((in.R.transpose() * in.R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-14);
             ASSERT_NEAR(in.R.determinant(), 1.0, 1e-14);
-            ASSERT_NEAR((in.t + in.R * in.C).norm() / in.scale, 0.0, 1e-15 * (1.0 + in.C.norm() / in.scale));
+            ASSERT_NEAR((in.t + in.R * in.C).norm() / in.scale, 0.0,
+                        1e-15 * (1.0 + in.C.norm() / in.scale));
             for (int k = 0; k < 4; ++k)
             {
                 const Eigen::Vector3d xc = in.R * (in.X.col(k) - in.C);
@@ -495,7 +505,8 @@ TEST(P3PInstances, EveryFamilyIsConsistentAndDeterministic)
             ASSERT_LT(std::abs(value), 1e-11 * magnitude);
         }
     }
-    EXPECT_NE(makeInstance(Family::General, kSeed, 0).X, makeInstance(Family::General, kSeed + 1, 0).X);
+    EXPECT_NE(makeInstance(Family::General, kSeed, 0).X,
+              makeInstance(Family::General, kSeed + 1, 0).X);
     EXPECT_NE(makeInstance(Family::General, kSeed, 0).X, makeInstance(Family::General, kSeed, 1).X);
 }
 
@@ -577,7 +588,8 @@ TEST(P3PInstances, FamiliesHaveTheirDefiningFeature)
         }
         {  // nadir: flat ground (exactly equal Z), R_pg within a few degrees of a kappa rotation
             const Instance in = makeInstance(Family::Nadir, kSeed, i);
-            EXPECT_TRUE(in.X(2, 0) == in.X(2, 1) && in.X(2, 1) == in.X(2, 2) && in.X(2, 2) == in.X(2, 3));
+            EXPECT_TRUE(in.X(2, 0) == in.X(2, 1) && in.X(2, 1) == in.X(2, 2) &&
+                        in.X(2, 2) == in.X(2, 3));
             const Eigen::Matrix3d Rpg = F * in.R;
             EXPECT_GT(Rpg(2, 2), std::cos(10.0 * M_PI / 180.0));
             if (in.param == 0.0 && in.variant == 0)
@@ -597,9 +609,9 @@ TEST(P3PInstances, FamiliesHaveTheirDefiningFeature)
     EXPECT_GT(tetrahedraExact, 0u);
     EXPECT_GE(doubleRoots, tetrahedraExact);
     EXPECT_GT(isoscelesDoubleRoots, 0u);
-    std::cout << "[ stats    ] DoubleRoot: of 300 instances, " << doubleRoots << " exact equilateral and "
-              << isoscelesDoubleRoots << " exact isosceles ones have Q(1) = Q'(1) = 0"
-              << std::endl;
+    std::cout << "[ stats    ] DoubleRoot: of 300 instances, " << doubleRoots
+              << " exact equilateral and " << isoscelesDoubleRoots
+              << " exact isosceles ones have Q(1) = Q'(1) = 0" << std::endl;
 }
 
 // ================================================================================================
@@ -622,7 +634,8 @@ void checkGeneral(const NamedSolver& solver, size_t count)
         noteFailures(failures, in, r, o, kPoseTolerance, kResidualLimit, true);
     }
     printStats("General", st);
-    const size_t required = static_cast<size_t>(std::ceil(kRequiredGeneralRate * static_cast<double>(count)));
+    const size_t required =
+        static_cast<size_t>(std::ceil(kRequiredGeneralRate * static_cast<double>(count)));
     EXPECT_GE(st.found, required) << failures.text("miss");
     EXPECT_EQ(st.badResidual, 0u) << "residual limit " << kResidualLimit << " rad; "
                                   << failures.text("residual");
@@ -635,7 +648,10 @@ void checkGeneral(const NamedSolver& solver, size_t count)
                   << failures.all();
 }
 
-TEST(P3PRandom, EntryFindsTheTruePoseInGeneralInstances) { checkGeneral(oursEntry(), kGeneralCount); }
+TEST(P3PRandom, EntryFindsTheTruePoseInGeneralInstances)
+{
+    checkGeneral(oursEntry(), kGeneralCount);
+}
 
 TEST(P3PRandom, CoreFindsTheTruePoseInGeneralInstances) { checkGeneral(oursCore(), kGeneralCount); }
 
@@ -655,8 +671,8 @@ inaccurate ones there); genuinely distinct solutions closer than 1e-4 need a sta
 of the cylinder, which 100,000 random instances do not produce. */
 constexpr double kSameSolutionDistance = 1e-4;
 
-size_t cleanPeerSolutionsWeLack(const Instance& in, const SolveResult& peer, const SolveResult& ours,
-                                std::string* detail = nullptr)
+size_t cleanPeerSolutionsWeLack(const Instance& in, const SolveResult& peer,
+                                const SolveResult& ours, std::string* detail = nullptr)
 {
     size_t lacking = 0;
     for (const Pose& p : peer.poses)
@@ -681,10 +697,10 @@ size_t cleanPeerSolutionsWeLack(const Instance& in, const SolveResult& peer, con
             if (detail)
             {
                 std::ostringstream os;
-                os << std::setprecision(17) << "    lacking peer solution: station " << C.transpose()
-                   << ", residual " << rayResidual(in, p.R, p.t) << ", rel err to the truth "
-                   << poseError(in, p.R, p.t).relative() << ", distance to our nearest " << closest
-                   << "\n";
+                os << std::setprecision(17) << "    lacking peer solution: station "
+                   << C.transpose() << ", residual " << rayResidual(in, p.R, p.t)
+                   << ", rel err to the truth " << poseError(in, p.R, p.t).relative()
+                   << ", distance to our nearest " << closest << "\n";
                 *detail += os.str();
             }
         }
@@ -733,7 +749,8 @@ TEST(P3PRandom, EverythingAPeerSolvesWeSolveToo)
     for (size_t k = 0; k < others.size(); ++k)
     {
         printStats("General", st[k]);
-        std::cout << "[ stats    ] General: " << others[k].name << " solved, we did not: " << peerOnly[k]
+        std::cout << "[ stats    ] General: " << others[k].name
+                  << " solved, we did not: " << peerOnly[k]
                   << "; its clean solutions that we lack: " << lacking[k] << std::endl;
         EXPECT_EQ(peerOnly[k], 0u) << others[k].name << "\n" << repro;
         EXPECT_EQ(lacking[k], 0u) << others[k].name << "\n" << lackingRepro;
@@ -751,7 +768,10 @@ struct FamilyCase
     double tolerance;
 };
 
-std::ostream& operator<<(std::ostream& os, const FamilyCase& c) { return os << familyName(c.family); }
+std::ostream& operator<<(std::ostream& os, const FamilyCase& c)
+{
+    return os << familyName(c.family);
+}
 
 /* Tolerances. Every one of these families is built well-conditioned as a P3P problem (triangle
 angles >= 15-20 deg, station >= 0.1 r from the danger cylinder and >= 0.2 r off the plane of the
@@ -773,16 +793,17 @@ meaningful for aerial scenes (scale ~ 300-3000 m).
    intersection loses everything (10 % missed, NOTES.md). 1e-8 leaves two to three orders of
    margin over the representation limit (measured worst: 7e-11 ours, 2.6e-9 p3p_kneip). */
 const FamilyCase kFamilyCases[] = {
-    {Family::VerticalPlane, 1e-9},   {Family::N1Zero, 1e-9},          {Family::N5Zero, 1e-9},
-    {Family::DoubleRoot, 1e-9},      {Family::AxisInRayPlane, 1e-9},  {Family::RotationNear0, 1e-9},
-    {Family::RotationNear180, 1e-9}, {Family::LargeCoordinates, 1e-8}, {Family::Nadir, 1e-9},
+    {Family::VerticalPlane, 1e-9},   {Family::N1Zero, 1e-9},
+    {Family::N5Zero, 1e-9},          {Family::DoubleRoot, 1e-9},
+    {Family::AxisInRayPlane, 1e-9},  {Family::RotationNear0, 1e-9},
+    {Family::RotationNear180, 1e-9}, {Family::LargeCoordinates, 1e-8},
+    {Family::Nadir, 1e-9},
 };
 
 constexpr size_t kFamilyCount = 1000;
 
 class P3PFamily : public ::testing::TestWithParam<FamilyCase>
-{
-};
+{};
 
 TEST_P(P3PFamily, NoMisses)
 {
@@ -826,8 +847,8 @@ TEST_P(P3PFamily, NoMisses)
     {
         printStats(familyName(fc.family), st[k]);
         const std::string who = mine[k].name + " on " + familyName(fc.family) + ", ";
-        EXPECT_EQ(st[k].missed.size(), 0u) << who << "tolerance " << fc.tolerance << "; "
-                                           << failures[k].text("miss");
+        EXPECT_EQ(st[k].missed.size(), 0u)
+            << who << "tolerance " << fc.tolerance << "; " << failures[k].text("miss");
         EXPECT_EQ(st[k].badResidual, 0u) << who << failures[k].text("residual");
         EXPECT_EQ(st[k].tooMany, 0u) << who << failures[k].text("more than 4 solutions");
         EXPECT_EQ(st[k].duplicated, 0u) << who << failures[k].text("duplicate solutions");
@@ -836,8 +857,8 @@ TEST_P(P3PFamily, NoMisses)
     for (size_t k = 0; k < others.size(); ++k)  // the peers at the same tolerance, for information
     {
         printStats(familyName(fc.family), pst[k]);
-        std::cout << "[ stats    ] " << familyName(fc.family) << ": clean solutions of " << others[k].name
-                  << " that our entry lacks: " << lacking[k] << std::endl;
+        std::cout << "[ stats    ] " << familyName(fc.family) << ": clean solutions of "
+                  << others[k].name << " that our entry lacks: " << lacking[k] << std::endl;
         EXPECT_EQ(lacking[k], 0u) << others[k].name << " on " << familyName(fc.family) << "\n"
                                   << lackingRepro;
     }
@@ -881,7 +902,8 @@ TEST(P3PDangerCylinder, OursMissesNoMoreThanOpenCV)
             // Genuine solutions merge on the cylinder, so duplicates are not checked here.
             noteFailures(failures, in, r, o, tolerance, kResidualLimit, false);
             for (size_t k = 0; k < others.size(); ++k)
-                pst[k].add(i, evaluate(in, others[k].solve(in), Measure::Relative), tolerance, kResidualLimit);
+                pst[k].add(i, evaluate(in, others[k].solve(in), Measure::Relative), tolerance,
+                           kResidualLimit);
         }
         std::ostringstream ctx;
         ctx << "DangerCylinder rho=" << rho;

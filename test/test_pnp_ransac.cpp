@@ -43,7 +43,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/resection.hpp>
-#include <opencv2/resection/robust.hpp>
+#include <opencv2/resection/pnp_ransac.hpp>
 
 #include <opengv/absolute_pose/CentralAbsoluteAdapter.hpp>
 #include <opengv/sac/Ransac.hpp>

@@ -18,8 +18,8 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/resection/relative.hpp>
-#include <opencv2/resection/robust.hpp>
+#include <opencv2/resection/pnp_ransac.hpp>
+#include <opencv2/resection/relative_orientation.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -38,7 +38,7 @@
 
 #include "bitwise_equal.hpp"
 #include "pnp_scenes.hpp"
-#include "ransac.hpp"
+#include "ransac_engine.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {

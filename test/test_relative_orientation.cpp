@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Hattori-Seki relative orientation (opencv2/resection/relative.hpp, src/eight_point_core.*):
+// Hattori-Seki relative orientation (opencv2/resection/relative_orientation.hpp, src/eight_point_core.*):
 // conversions, the kernels, the shared examples (test/data/examples_ro_p4p.json), noise-free and
 // noisy synthetic pairs of test/common/stereo_pairs.hpp against cv::findEssentialMat (5-point) +
 // cv::recoverPose, planar scenes, the hole of the paper's selection rule, candidates other than
@@ -45,7 +45,7 @@
 
 #include "eight_point_core.hpp"
 #include "json_data.hpp"
-#include "opencv2/resection/relative.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The Grafarend-Shan twin P4P (opencv2/resection/intersection.hpp): the corrected Box 2.3-2.5
+// The Grafarend-Shan twin P4P (opencv2/resection/twin_p4p.hpp): the corrected Box 2.3-2.5
 // against the definitions and an independent literal implementation, the golden cases of
 // test/data/examples_ro_p4p.json, noise-free random scenes of test/common/twin_p4p_scenes.hpp
 // (close range, aerial, flattened and coplanar tetrahedra, theodolite stations above, below and
@@ -17,7 +17,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/resection.hpp>
-#include <opencv2/resection/intersection.hpp>
+#include <opencv2/resection/twin_p4p.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -68,8 +68,8 @@
 #include <vector>
 
 #include "accuracy_common.hpp"
+#include "p3p_core.hpp"
 #include "p3p_instances.hpp"
-#include "zeng_wang_p3p_core.hpp"
 
 namespace {
 

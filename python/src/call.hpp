@@ -275,7 +275,7 @@ using Impl = std::function<void(Call&)>;
 //! Python function name -> one implementation per overload, in the headers' order.
 using ImplMap = std::map<std::string, std::vector<Impl>>;
 
-//! The functions of absolute.hpp, angles.hpp, block.hpp and block_io.hpp (module_block.cpp).
+//! The functions of absolute_orientation.hpp, angles.hpp, block.hpp and block_io.hpp (module_block.cpp).
 void addBlockStageImpls(ImplMap& f);
 
 //! The functions of bundle.hpp (module_bundle.cpp).

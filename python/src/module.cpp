@@ -350,7 +350,7 @@ Fields<C> bindStruct(py::module_& m, py::class_<C>& cls, const char* name)
 ImplMap functionImpls()
 {
     ImplMap f;
-    addBlockStageImpls(f);  // absolute.hpp, angles.hpp, block.hpp, block_io.hpp
+    addBlockStageImpls(f);  // absolute_orientation.hpp, angles.hpp, block.hpp, block_io.hpp
     addBundleImpls(f);      // bundle.hpp
 
     // p3p.hpp
@@ -450,7 +450,7 @@ ImplMap functionImpls()
         c.set("retval", py::float_(r));
     }};
 
-    // robust.hpp
+    // pnp_ransac.hpp
     f["solvePnPRansac"] = {
         [](Call& c) {
             cv::Mat obj = c.in("objectPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
@@ -482,7 +482,7 @@ ImplMap functionImpls()
             c.set("report", py::cast(report));
         }};
 
-    // intersection.hpp
+    // twin_p4p.hpp
     f["knownPointDistances"] = {[](Call& c) {
         cv::Mat P = c.in("knownPoints"), img = c.in("imagePoints"), K = c.in("cameraMatrix"),
                 d = c.in("distCoeffs");
@@ -547,7 +547,7 @@ ImplMap functionImpls()
         RS_SET_OUT(c, lambdas);
     }};
 
-    // relative.hpp
+    // relative_orientation.hpp
     const char* roName = "cv::resection::RelativeOrientationParams";
     f["relativeOrientation"] = {[roName](Call& c) {
         cv::Mat p1 = c.in("points1"), p2 = c.in("points2"), K1 = c.in("cameraMatrix1"),
@@ -767,7 +767,7 @@ PYBIND11_MODULE(_resection, m)
         .veci("approximationSolution", &rs::RelativeOrientationReport::approximationSolution)
         .finish("RelativeOrientationReport");
 
-    // absolute.hpp
+    // absolute_orientation.hpp
     py::class_<rs::SimilarityReport> sr(m, "SimilarityReport");
     bindStruct(m, sr, "SimilarityReport")
         .dbl("rmsError", &rs::SimilarityReport::rmsError)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The functions of the block stage (absolute.hpp, angles.hpp, block.hpp, block_io.hpp), bound as
+// The functions of the block stage (absolute_orientation.hpp, angles.hpp, block.hpp, block_io.hpp), bound as
 // module.cpp binds the others: each overload converts its arguments in C++ declaration order (as
 // cv2 does), calls the C++ function without the GIL and stores its outputs by name; the order of
 // the returned tuple and the Python argument order come from the generated tables.
@@ -22,7 +22,7 @@ const char* const kRansacParams = "cv::resection::RansacParams";
 const char* const kBlockOptions = "cv::resection::BlockOptions";
 const char* const kBlockReport = "cv::resection::BlockReport";
 
-// The similarity outputs R, t, scale of absolute.hpp.
+// The similarity outputs R, t, scale of absolute_orientation.hpp.
 void setSimilarity(Call& c, bool ok, const cv::Matx33d& R, const cv::Vec3d& t, double scale)
 {
     c.set("retval", py::bool_(ok));

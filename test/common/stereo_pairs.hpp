@@ -6,7 +6,7 @@
 // (options, seed, index), drawn from its own Rng (p3p_instances.hpp) seeded by mixing the numbers,
 // so any pair can be regenerated from the triple printed in a failure report.
 //
-// Conventions (those of opencv2/resection/relative.hpp and test/data/examples_ro_p4p.json):
+// Conventions (those of opencv2/resection/relative_orientation.hpp and test/data/examples_ro_p4p.json):
 //  - Camera: c = 45 mm (PairOptions::cMm), 1 px = 10 um, format 56 x 42 mm (5600 x 4200 px),
 //    K = [[c / 0.01, 0, 2800], [0, c / 0.01, 2100], [0, 0, 1]] (4500 px for 45 mm), no distortion.
 //  - Image coordinates (x, y) in mm, principal-point origin, y UP; pixels u = cx + x / 0.01,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of absolute.hpp (estimateSimilarity3D, estimateSimilarity3DRansac, both overloads
+// Generators of absolute_orientation.hpp (estimateSimilarity3D, estimateSimilarity3DRansac, both overloads
 // each) and angles.hpp (rotationToAngles, anglesToRotation and their OpenCV forms).
 #include <opencv2/calib3d.hpp>
 
@@ -21,7 +21,7 @@ const double kPi = 3.14159265358979323846;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-// ==== absolute.hpp ===============================================================================
+// ==== absolute_orientation.hpp ===============================================================================
 
 //! 3-19 (most), 3, 4, 5, 10, 30-100; hostile: 0, 1, 2, 100-310.
 const int kSimCounts[16] = {-3, -3, -3, -3, -3, -3, 3, 4, 5, 10, -30, 3, 0, 1, 2, -100};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of the block stage: absolute.hpp, angles.hpp (fuzz_absolute.cpp), block.hpp
+// Generators of the block stage: absolute_orientation.hpp, angles.hpp (fuzz_absolute.cpp), block.hpp
 // (fuzz_block.cpp), bundle.hpp (fuzz_bundle.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
 #ifndef RESECTION_FUZZ_BLOCK_HPP
 #define RESECTION_FUZZ_BLOCK_HPP
@@ -9,7 +9,7 @@
 
 namespace rfuzz {
 
-// ---- absolute.hpp (fuzz_absolute.cpp) -----------------------------------------------------------
+// ---- absolute_orientation.hpp (fuzz_absolute.cpp) -----------------------------------------------------------
 void fuzzEstimateSimilarity3D(Tape& t, Call& c);
 void fuzzEstimateSimilarity3DReport(Tape& t, Call& c);
 void fuzzEstimateSimilarity3DRansac(Tape& t, Call& c);

@@ -47,10 +47,10 @@ void fuzzCriticalConic(Tape& t, Call& c);
 void fuzzCriticalCurveAngle(Tape& t, Call& c);
 void fuzzCriticalConicPixels(Tape& t, Call& c);
 void fuzzCriticalCurveAnglePixels(Tape& t, Call& c);
-// ---- robust.hpp (fuzz_robust.cpp) ---------------------------------------------------------------
+// ---- pnp_ransac.hpp (fuzz_pnp_ransac.cpp) ---------------------------------------------------------------
 void fuzzSolvePnPRansac(Tape& t, Call& c);
 void fuzzSolvePnPRansacReport(Tape& t, Call& c);
-// ---- relative.hpp (fuzz_relative.cpp, fuzz_relative_rt.cpp) ------------------------------------
+// ---- relative_orientation.hpp (fuzz_relative.cpp, fuzz_relative_rt.cpp) ------------------------------------
 void fuzzRelativeOrientation(Tape& t, Call& c);
 void fuzzRelativeOrientationReport(Tape& t, Call& c);
 void fuzzRelativeOrientationPhotogrammetric(Tape& t, Call& c);
@@ -59,7 +59,7 @@ void fuzzFindRelativeOrientationReport(Tape& t, Call& c);
 void fuzzRelativeOrientationToRt(Tape& t, Call& c);
 void fuzzRelativeOrientationFromRt(Tape& t, Call& c);
 void fuzzRelativeOrientationFromAngles(Tape& t, Call& c);
-// ---- intersection.hpp (fuzz_intersection.cpp) ---------------------------------------------------
+// ---- twin_p4p.hpp (fuzz_twin_p4p.cpp) ---------------------------------------------------
 void fuzzKnownPointDistances(Tape& t, Call& c);
 void fuzzIntersectTwinP4P(Tape& t, Call& c);
 void fuzzIntersectBarycentric(Tape& t, Call& c);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of relative.hpp: relativeOrientation (both overloads), its photogrammetric form,
+// Generators of relative_orientation.hpp: relativeOrientation (both overloads), its photogrammetric form,
 // and findRelativeOrientation (both overloads).
 #include <climits>
 #include <cmath>

@@ -4,7 +4,7 @@
 #ifndef RESECTION_FUZZ_RELATIVE_HPP
 #define RESECTION_FUZZ_RELATIVE_HPP
 
-#include <opencv2/resection/relative.hpp>
+#include <opencv2/resection/relative_orientation.hpp>
 
 #include <string>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of the conversions of relative.hpp (relativeOrientationToRt,
+// Generators of the conversions of relative_orientation.hpp (relativeOrientationToRt,
 // relativeOrientationFromRt, relativeOrientationFromAngles), and the checks of a
 // RelativeOrientation.
 #include <cmath>

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright 2026 The resection authors.
-"""The block stage from Python (absolute.hpp, angles.hpp, block.hpp, block_io.hpp).
+"""The block stage from Python (absolute_orientation.hpp, angles.hpp, block.hpp, block_io.hpp).
 
 Every function is called with cv2's calling convention and checked against a known truth: a
 random similarity recovered (and cv2.estimateAffine3D's Umeyama fit), rotations rebuilt from

@@ -9,11 +9,11 @@
 #include <Eigen/Core>
 
 #include "absolute_orientation_core.hpp"
-#include "input_arrays.hpp"
-#include "opencv2/resection/absolute.hpp"
+#include "array_io.hpp"
+#include "opencv2/resection/absolute_orientation.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
-#include "ransac_params.hpp"
+#include "ransac_engine.hpp"
 
 namespace cv {
 namespace resection {

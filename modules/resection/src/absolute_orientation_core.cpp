@@ -14,7 +14,7 @@
 #include <cmath>
 #include <limits>
 
-#include "ransac.hpp"
+#include "ransac_engine.hpp"
 
 namespace cv {
 namespace resection {

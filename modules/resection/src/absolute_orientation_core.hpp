@@ -79,7 +79,7 @@ inline double squaredResidual(const Similarity& s, const Eigen::Vector3d& model,
 //! squared sine of the angle at the widest vertex, relative to the longest edge).
 bool degenerateTriple(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-/** The similarity estimator of the RANSAC engine (ransac.hpp): minimal sample 3, one model per
+/** The similarity estimator of the RANSAC engine (ransac_engine.hpp): minimal sample 3, one model per
 sample, refinement by the weighted least-squares fit of the inliers (closed form, optimal), residual
 |object - (s R model + t)| in object units. The points are copied and centred on their (unweighted)
 centroids, so that offsets of 1e6 cost no precision in the residuals; models live in the centred

@@ -8,7 +8,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "angles_core.hpp"
-#include "input_arrays.hpp"
+#include "array_io.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 

@@ -14,8 +14,8 @@
 
 #include "absolute_orientation_core.hpp"
 #include "angles_core.hpp"
+#include "array_io.hpp"
 #include "block_procedure.hpp"
-#include "input_arrays.hpp"
 #include "opencv2/resection/angles.hpp"
 
 namespace cv {

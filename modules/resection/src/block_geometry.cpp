@@ -13,8 +13,8 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "block_core.hpp"
-#include "opencv2/resection/relative.hpp"
-#include "opencv2/resection/robust.hpp"
+#include "opencv2/resection/pnp_ransac.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 
 namespace cv {
 namespace resection {

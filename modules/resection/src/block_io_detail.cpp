@@ -10,7 +10,7 @@
 #include <map>
 #include <utility>
 
-#include "input_arrays.hpp"
+#include "array_io.hpp"
 #include "precomp.hpp"
 
 namespace cv {

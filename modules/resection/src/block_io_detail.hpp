@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
 // The shared internals of the block files (block_io.hpp, doc/block_io.md): the block file
-// (block_io.cpp), the result file (block_result_io.cpp), the COLMAP model (colmap_export.cpp) and
+// (block_io.cpp), the result file (block_result_io.cpp), the COLMAP model (block_io_colmap.cpp) and
 // the files of the bundle adjustment (bundle_io.cpp).
 // Internal, not exported. Every error names the function, the file (or argument), the key and the
 // offending value.
@@ -101,7 +101,7 @@ void checkNames(const std::vector<String>& names, int imageCount, const Ctx& c);
 void readPointOutputs(InputArray pointIds, InputArray points, InputArray rays, const Ctx& c,
                       std::vector<double>& ids, std::vector<double>& xyz, std::vector<double>& ray);
 
-// ---- COLMAP text model (colmap_export.cpp) ---------------------------------------------------
+// ---- COLMAP text model (block_io_colmap.cpp) ---------------------------------------------------
 
 //! A photograph of a COLMAP model: written when oriented, with CAMERA_ID camera + 1.
 struct ColmapView

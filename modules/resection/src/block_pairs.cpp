@@ -12,7 +12,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "block_core.hpp"
-#include "opencv2/resection/relative.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 
 namespace cv {
 namespace resection {

@@ -6,7 +6,7 @@
 #define OPENCV_RESECTION_BLOCK_PROCEDURE_HPP
 
 #include "block_core.hpp"
-#include "opencv2/resection/robust.hpp"
+#include "opencv2/resection/pnp_ransac.hpp"
 
 namespace cv {
 namespace resection {

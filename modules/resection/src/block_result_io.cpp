@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "array_io.hpp"
 #include "block_io_detail.hpp"
-#include "input_arrays.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
 #include "precomp.hpp"

@@ -9,8 +9,8 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "array_io.hpp"
 #include "bundle_model.hpp"
-#include "input_arrays.hpp"
 
 namespace cv {
 namespace resection {

@@ -11,9 +11,9 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "array_io.hpp"
 #include "block_io_detail.hpp"
 #include "bundle_model.hpp"
-#include "input_arrays.hpp"
 #include "opencv2/resection/bundle_io.hpp"
 
 namespace cv {

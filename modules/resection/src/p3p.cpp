@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
 // cv:: entry points of the Zeng-Wang space resection: argument checks and conversions around the
-// kernel of zeng_wang_p3p_core.cpp, the fourth-point check and the outputs.
+// kernel of p3p_core.cpp, the fourth-point check and the outputs.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "input_arrays.hpp"
+#include "array_io.hpp"
+#include "p3p_core.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
-#include "zeng_wang_p3p_core.hpp"
 
 namespace cv {
 namespace resection {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Robust pose: the Zeng-Wang P3P as the minimal solver of the generic RANSAC engine (ransac.hpp),
+// Robust pose: the Zeng-Wang P3P as the minimal solver of the generic RANSAC engine (ransac_engine.hpp),
 // samples of three, the fourth-point check of Zeng & Wang / Fischler & Bolles as a selection among
 // the P3P's solutions, MSAC scoring with SPRT early rejection, local optimisation and a final
 // refinement with a Cauchy loss (pose_refinement.cpp); and the cv:: entry point.
@@ -12,41 +12,16 @@
 
 #include <Eigen/Geometry>
 
-#include "input_arrays.hpp"
+#include "array_io.hpp"
+#include "p3p_core.hpp"
 #include "pope.hpp"
 #include "pose_refinement.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
-#include "ransac_params.hpp"
-#include "zeng_wang_p3p_core.hpp"
+#include "ransac_engine.hpp"
 
 namespace cv {
 namespace resection {
-
-RansacParams::RansacParams()
-    : threshold(2.0),
-      confidence(0.999),
-      maxIterations(10000),
-      seed(0),
-      score(RANSAC_SCORE_MSAC),
-      localOptimization(true),
-      refine(true),
-      fourthPointCheck(true)
-{
-}
-
-RansacReport::RansacReport()
-    : iterations(0),
-      degenerateSamples(0),
-      modelsScored(0),
-      localOptimizations(0),
-      inlierCount(0),
-      rmsError(0.0),
-      success(false),
-      stopReason(RANSAC_STOP_NONE),
-      minimumSupport(0)
-{
-}
 
 namespace {
 

@@ -2,7 +2,7 @@
 // Copyright 2026 The resection authors.
 // cv:: entry points of the Hattori-Seki relative orientation (eight_point_core.cpp): argument
 // checks and conversions (pixels -> normalised photogrammetric coordinates, x right, y up), the
-// eight-point estimator of the generic RANSAC engine (ransac.hpp), and the conversions between
+// eight-point estimator of the generic RANSAC engine (ransac_engine.hpp), and the conversions between
 // the photogrammetric angles and OpenCV's R, t (the one boundary: F = diag(1, -1, -1)).
 #include <algorithm>
 #include <cmath>
@@ -14,13 +14,13 @@
 #include <Eigen/LU>
 #include <opencv2/core/eigen.hpp>
 
+#include "array_io.hpp"
 #include "eight_point_core.hpp"
-#include "input_arrays.hpp"
-#include "opencv2/resection/relative.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
-#include "ransac_params.hpp"
+#include "ransac_engine.hpp"
 
 namespace cv {
 namespace resection {

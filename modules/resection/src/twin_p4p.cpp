@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// cv:: entry points of the Grafarend-Shan twin P4P (opencv2/resection/intersection.hpp): argument
+// cv:: entry points of the Grafarend-Shan twin P4P (opencv2/resection/twin_p4p.hpp): argument
 // checks and conversions to station-frame rays around the kernels of twin_p4p_core.cpp.
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <Eigen/Geometry>
 
-#include "input_arrays.hpp"
-#include "opencv2/resection/intersection.hpp"
+#include "array_io.hpp"
+#include "opencv2/resection/twin_p4p.hpp"
 #include "precomp.hpp"
 #include "twin_p4p_core.hpp"
 
@@ -202,6 +202,11 @@ void writeColumn(OutputArray out, const std::vector<double>& v, const char* name
     if (out.needed())
         detail::writeMatrix(out, v.data(), static_cast<int>(v.size()), 1, name);
 }
+
+static_assert(static_cast<int>(core::TwinMethod::VirtualBasis) == TWIN_P4P_VIRTUAL_BASIS &&
+                  static_cast<int>(core::TwinMethod::LeastSquares) == TWIN_P4P_LEAST_SQUARES &&
+                  static_cast<int>(core::TwinMethod::Paper) == TWIN_P4P_PAPER,
+              "core::TwinMethod is cast from the public TwinP4PMethod");
 
 // Steps two and three of Box 3.1 for all unknown points, and the outputs.
 // The distances DL, DR are in frame units (object units / known.scale).

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-#include "zeng_wang_p3p_core.hpp"
+#include "p3p_core.hpp"
 
 namespace cv {
 namespace resection {

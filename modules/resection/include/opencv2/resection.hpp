@@ -38,15 +38,16 @@ Rules for every function (doc/robustness.md), stated once:
 @}
 */
 
-#include "opencv2/resection/p3p.hpp"
-#include "opencv2/resection/robust.hpp"
-#include "opencv2/resection/intersection.hpp"
-#include "opencv2/resection/relative.hpp"
-#include "opencv2/resection/absolute.hpp"
+#include "opencv2/resection/absolute_orientation.hpp"
 #include "opencv2/resection/angles.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
 #include "opencv2/resection/bundle.hpp"
 #include "opencv2/resection/bundle_io.hpp"
+#include "opencv2/resection/p3p.hpp"
+#include "opencv2/resection/pnp_ransac.hpp"
+#include "opencv2/resection/ransac.hpp"
+#include "opencv2/resection/relative_orientation.hpp"
+#include "opencv2/resection/twin_p4p.hpp"
 
 #endif

@@ -3,11 +3,11 @@
 // Conventions, stated once (doc/angles.md):
 //  - Photogrammetric camera frame: image vector u = (x, y, -c), x right, y up. Elementary
 //    matrices are passive: [omega] = Rx(-omega), [phi] = Ry(-phi), [kappa] = Rz(-kappa), as in
-//    Hattori & Seki eq. 13 (relative.hpp).
+//    Hattori & Seki eq. 13 (relative_orientation.hpp).
 //  - M (camera rotation): maps camera rays to object space, X - C = lambda M u (like n of eq. 13-2);
 //    M = ExteriorOrientation::R^T.
 //  - OpenCV: R (world -> camera, x right, y down, z forward, x_cam = R X + t) = F M^T with
-//    F = diag(1, -1, -1); conversely M = R^T F. The relative R of relative.hpp, F n^T m F, is
+//    F = diag(1, -1, -1); conversely M = R^T F. The relative R of relative_orientation.hpp, F n^T m F, is
 //    R2 R1^T for the cameras m, n in this sense.
 #ifndef OPENCV_RESECTION_ANGLES_HPP
 #define OPENCV_RESECTION_ANGLES_HPP

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of intersection.hpp: knownPointDistances, the three twin P4P forms and
+// Generators of twin_p4p.hpp: knownPointDistances, the three twin P4P forms and
 // barycentricCoordinates.
 #include <cmath>
 

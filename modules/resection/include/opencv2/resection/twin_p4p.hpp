@@ -10,8 +10,8 @@
 //    horizontal-circle reading r is alpha = -r.
 //  - Object coordinates: any right-handed Cartesian system; X = sum Lambda_i X_i, sum Lambda_i = 1.
 //  - Station frames must be right-handed (all three above are); no orientation is ever estimated.
-#ifndef OPENCV_RESECTION_INTERSECTION_HPP
-#define OPENCV_RESECTION_INTERSECTION_HPP
+#ifndef OPENCV_RESECTION_TWIN_P4P_HPP
+#define OPENCV_RESECTION_TWIN_P4P_HPP
 
 #include <opencv2/core.hpp>
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/eigen.hpp>
 
-#include "input_arrays.hpp"
+#include "array_io.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 

@@ -8,8 +8,8 @@
 // solvers form (squares, fourth powers of slopes) would overflow or underflow: such input is
 // rejected as a scale problem, naming the argument and the value. Within them every function is
 // scale-invariant where its geometry is (object points are centred and scaled internally).
-#ifndef OPENCV_RESECTION_INPUT_ARRAYS_HPP
-#define OPENCV_RESECTION_INPUT_ARRAYS_HPP
+#ifndef OPENCV_RESECTION_ARRAY_IO_HPP
+#define OPENCV_RESECTION_ARRAY_IO_HPP
 
 #include <opencv2/core.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The argument glue shared by every public function (src/input_arrays.*): output writers (fixed
+// The argument glue shared by every public function (src/array_io.*): output writers (fixed
 // types, fixed sizes, pre-allocated ROIs), the supported range and its scale-invariance, and the
 // messages. Each case is a regression of a defect found by the hostile-input campaign of issue 11.
 #include <gtest/gtest.h>

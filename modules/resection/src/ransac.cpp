@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-#include "ransac_params.hpp"
+#include "ransac.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -9,6 +9,32 @@
 
 namespace cv {
 namespace resection {
+
+RansacParams::RansacParams()
+    : threshold(2.0),
+      confidence(0.999),
+      maxIterations(10000),
+      seed(0),
+      score(RANSAC_SCORE_MSAC),
+      localOptimization(true),
+      refine(true),
+      fourthPointCheck(true)
+{
+}
+
+RansacReport::RansacReport()
+    : iterations(0),
+      degenerateSamples(0),
+      modelsScored(0),
+      localOptimizations(0),
+      inlierCount(0),
+      rmsError(0.0),
+      success(false),
+      stopReason(RANSAC_STOP_NONE),
+      minimumSupport(0)
+{
+}
+
 namespace detail {
 
 namespace {

@@ -6,14 +6,14 @@
 //    t is in object units (it is where the model origin lands). Residuals, RMS values and the
 //    RANSAC threshold are distances |object - (scale R model + t)| in object units.
 //  - The inverse (object -> model) is R^T / scale, -R^T t / scale.
-#ifndef OPENCV_RESECTION_ABSOLUTE_HPP
-#define OPENCV_RESECTION_ABSOLUTE_HPP
+#ifndef OPENCV_RESECTION_ABSOLUTE_ORIENTATION_HPP
+#define OPENCV_RESECTION_ABSOLUTE_ORIENTATION_HPP
 
 #include <opencv2/core.hpp>
 
 #include <vector>
 
-#include "opencv2/resection/robust.hpp"
+#include "opencv2/resection/ransac.hpp"
 
 namespace cv {
 namespace resection {
@@ -174,4 +174,4 @@ CV_EXPORTS_W bool estimateSimilarity3DRansac(InputArray modelPoints, InputArray 
 }  // namespace resection
 }  // namespace cv
 
-#endif  // OPENCV_RESECTION_ABSOLUTE_HPP
+#endif  // OPENCV_RESECTION_ABSOLUTE_ORIENTATION_HPP

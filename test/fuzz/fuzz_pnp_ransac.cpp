@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of robust.hpp: both overloads of solvePnPRansac.
+// Generators of pnp_ransac.hpp: both overloads of solvePnPRansac.
 #include "fuzz_entries.hpp"
 
 namespace rfuzz {

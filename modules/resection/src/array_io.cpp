@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-#include "input_arrays.hpp"
+#include "array_io.hpp"
 
 #include <opencv2/calib3d.hpp>
 

@@ -10,14 +10,14 @@
 //  - Conversion: F = diag(1, -1, -1), R = F n^T m F, t = -F n^T (1, 0, 0)^T.
 //  - Image units: pixels for the functions with camera matrices (residuals in pixels of the
 //    undistorted image), the unit of the image coordinates for relativeOrientationPhotogrammetric.
-#ifndef OPENCV_RESECTION_RELATIVE_HPP
-#define OPENCV_RESECTION_RELATIVE_HPP
+#ifndef OPENCV_RESECTION_RELATIVE_ORIENTATION_HPP
+#define OPENCV_RESECTION_RELATIVE_ORIENTATION_HPP
 
 #include <opencv2/core.hpp>
 
 #include <vector>
 
-#include "opencv2/resection/robust.hpp"
+#include "opencv2/resection/ransac.hpp"
 
 namespace cv {
 namespace resection {

@@ -5,8 +5,8 @@
 // Convention: Xc = R (X - station) in whatever camera frame the bearings are given in
 // (photogrammetric (x, y, -f) or OpenCV (x/z, y/z, 1)); bearings point from the station towards
 // the control points.
-#ifndef OPENCV_RESECTION_ZENG_WANG_P3P_CORE_HPP
-#define OPENCV_RESECTION_ZENG_WANG_P3P_CORE_HPP
+#ifndef OPENCV_RESECTION_P3P_CORE_HPP
+#define OPENCV_RESECTION_P3P_CORE_HPP
 
 #include <Eigen/Core>
 

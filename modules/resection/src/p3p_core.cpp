@@ -3,7 +3,7 @@
 // Zeng & Wang (1992), "A General Solution of a Closed-Form Space Resection", PE&RS 58(3).
 // Equation numbers refer to that paper; the corrections are those of doc/p3p.md (Corrected
 // equations).
-#include "zeng_wang_p3p_core.hpp"
+#include "p3p_core.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

@@ -33,7 +33,7 @@ cv::Vec4d randomPope(std::mt19937_64& rng)
 TEST(PopeParameters, Eq38IsTheTransposedHamiltonMatrix)
 {
     // A rotation by +90 degrees about z in the Hamilton sense is q = (cos 45, 0, 0, sin 45); eq. 38
-    // is its transpose (NOTES.md): it maps x to -y.
+    // is its transpose (doc/p3p.md, Conventions): it maps x to -y.
     const double h = std::sqrt(0.5);
     const cv::Matx33d R = cv::resection::popeToRotationMatrix(cv::Vec4d(h, 0, 0, h));
     EXPECT_LT(cv::norm(R - cv::Matx33d(0, 1, 0, -1, 0, 0, 0, 0, 1)), 1e-15);

@@ -64,8 +64,8 @@ TEST(ZengWangAachen, TwoSolutionsMatchThePaper)
     const cv::FileNode p1 = d.aachen()["published_solution_1"];
     const cv::FileNode p2 = d.aachen()["published_solution_2"];
 
-    // Roots: the independent reproduction to 1e-9; the printed digits to 1e-4 (NOTES: both
-    // printed roots are off by the same 5.8e-5).
+    // Roots: the independent reproduction to 1e-9; the printed digits to 1e-4 (doc/p3p.md,
+    // Reproduction: both printed roots are off by the same 5.8e-5).
     EXPECT_NEAR(s1.n, (double)ref["solution_1"]["n"], 1e-9);
     EXPECT_NEAR(s2.n, (double)ref["solution_2"]["n"], 1e-9);
     EXPECT_NEAR(s1.n, (double)p1["n"], 1e-4);

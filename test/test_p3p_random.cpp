@@ -758,7 +758,7 @@ TEST(P3PRandom, EverythingAPeerSolvesWeSolveToo)
 }
 
 // ================================================================================================
-// The families of NOTES.md's table "Where the literal algorithm breaks", 1,000 instances each
+// The families of doc/p3p.md's table "Robustness: what this code does and why", 1,000 instances each
 // ================================================================================================
 
 struct FamilyCase
@@ -783,14 +783,14 @@ particular steps of an algorithm:
  - VerticalPlane, AxisInRayPlane: a wrong pivot / a zero divisor gives NaN or O(1) errors;
  - N1Zero, N5Zero: Ferrari divides by N1 (or 1/n by N5): O(1) errors or lost roots;
  - DoubleRoot: dropped complex-looking roots (O(1)) or the sqrt(eps) ~ 1.5e-8 root error;
- - RotationNear0/180: arccos/sqrt near the end points: 1e-8 (NOTES.md);
+ - RotationNear0/180: arccos/sqrt near the end points: 1e-8 (doc/p3p.md, Robustness);
  - Nadir: the same end-point loss (R_pg ~ I, R_cv ~ 180 deg about x) plus a horizontal plane.
 1e-9 sits four orders above what a correct solver achieves and below every one of those failure
 modes (including the documented 1e-8 of the angle end points). The scale-free measure makes it
 meaningful for aerial scenes (scale ~ 300-3000 m).
  - LargeCoordinates: relative to the scene (10-100 m) with coordinates ~1e6 m; the input itself is
    only known to eps * 1e6 ~ 1e-10 m, i.e. 1e-11..1e-12 of the scene, and a naive sphere
-   intersection loses everything (10 % missed, NOTES.md). 1e-8 leaves two to three orders of
+   intersection loses everything (10 % missed, doc/p3p.md, Robustness). 1e-8 leaves two to three orders of
    margin over the representation limit (measured worst: 7e-11 ours, 2.6e-9 p3p_kneip). */
 const FamilyCase kFamilyCases[] = {
     {Family::VerticalPlane, 1e-9},   {Family::N1Zero, 1e-9},

@@ -12,7 +12,7 @@
 //
 //  Sets: General at each noise level (default 0, 0.5, 1 px; i.i.d. Gaussian on u and v of all four
 //  points, the same standard-normal draws scaled by sigma at every level), the degenerate families
-//  of NOTES.md at noise 0, and the danger-cylinder sweep (rho fixed per row, both sides).
+//  of doc/p3p.md ("Robustness") at noise 0, and the danger-cylinder sweep (rho fixed per row, both sides).
 //
 //  Error of a returned pose (R, t): e = ||R - R*||_F + ||C - C*|| / scale (C = -R^T t the station,
 //  scale the largest station-to-point distance of points 1-3; scale-free, as in
@@ -776,8 +776,8 @@ int run(const Config& cfg)
         std::cerr << "General sigma=" << sigma << " done\n";
     }
 
-    // 2. The degenerate families of NOTES.md (and the danger cylinder at its drawn distances).
-    out.md << "\n### P3P, degenerate families (NOTES.md), noise-free\n";
+    // 2. The degenerate families of doc/p3p.md ("Robustness") (and the danger cylinder at its drawn distances).
+    out.md << "\n### P3P, degenerate families (doc/p3p.md, Robustness), noise-free\n";
     for (Family f : allFamilies())
     {
         if (f == Family::General)

@@ -192,7 +192,7 @@ def plot_families(rows, out_png):
     ax.set_ylim(0, 105)
     ax.grid(True, axis="y", alpha=0.35)
     ax.legend(fontsize=8, ncol=3, loc="lower left")
-    ax.set_title("P3P on the degenerate families of NOTES.md (same instances for every solver)")
+    ax.set_title("P3P on the degenerate families of doc/p3p.md (same instances for every solver)")
     fig.tight_layout()
     fig.savefig(out_png, dpi=110)
     plt.close(fig)

@@ -312,7 +312,7 @@ inline CylinderPosition cylinderPosition(const Eigen::Matrix3d& X, const Eigen::
     return {(inPlane.norm() - cc.radius) / cc.radius, std::abs(h) / cc.radius};
 }
 
-/** Coefficients (N1, N2, N3, N4, N5) of the Zeng-Wang quartic (eq. 21, as corrected in NOTES.md:
+/** Coefficients (N1, N2, N3, N4, N5) of the Zeng-Wang quartic (eq. 21, as corrected in doc/p3p.md:
 Grunert's quartic in n = R3/R1), from the object points (columns) and the rays (columns, any
 length). K12 = (L1/L2)^2, K32 = (L3/L2)^2, L1 = |X2X3|, L2 = |X3X1|, L3 = |X1X2|,
 D1 = 2 cos th12, E1 = 2 cos th23, F1 = 2 cos th13. */

@@ -29,7 +29,7 @@ enum class TwinMethod
 enum class TwinWeighting
 {
     Euclidean = 0,  //!< the gap between the two mapped rays in object space (midpoint)
-    Delta = 1       //!< the four Delta equations unweighted (as in NOTES.md "all four")
+    Delta = 1       //!< the four Delta equations unweighted (doc/twin_p4p.md, "Least squares on all four equations")
 };
 
 /** The affine frame of a tetrahedron B_1..B_4 (Box 1.1): the volume coordinates of a point P,

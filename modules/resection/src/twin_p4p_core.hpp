@@ -29,7 +29,8 @@ enum class TwinMethod
 enum class TwinWeighting
 {
     Euclidean = 0,  //!< the gap between the two mapped rays in object space (midpoint)
-    Delta = 1       //!< the four Delta equations unweighted (doc/twin_p4p.md, "Least squares on all four equations")
+    //! the four Delta equations unweighted (doc/twin_p4p.md, "Least squares on all four equations")
+    Delta = 1
 };
 
 /** The affine frame of a tetrahedron B_1..B_4 (Box 1.1): the volume coordinates of a point P,

@@ -36,7 +36,13 @@ foreach(source IN LISTS RESECTION_PERF_SOURCES)
     if(RESECTION_BUILD_TESTS)
         # A smoke run (every benchmark, very briefly), so a broken benchmark fails ctest.
         # Google Benchmark 1.7: --benchmark_min_time takes seconds as a plain number.
-        add_test(NAME perf_smoke.${name} COMMAND ${name} --benchmark_min_time=0.01)
+        # perf_pnp_ransac's accuracy pass runs every solver on 20 scenes of each row (about five
+        # minutes at 80-95 % outliers): the smoke run keeps two.
+        set(_smoke_args --benchmark_min_time=0.01)
+        if(name STREQUAL "perf_pnp_ransac")
+            list(APPEND _smoke_args --accuracy_scenes=2)
+        endif()
+        add_test(NAME perf_smoke.${name} COMMAND ${name} ${_smoke_args})
         set_tests_properties(perf_smoke.${name} PROPERTIES TIMEOUT 600 LABELS perf)
     endif()
 endforeach()

@@ -36,6 +36,8 @@
 // --success_scenes=N [--success_outliers=0.95] [--success_solver=ours] runs no benchmark: it counts the successes of every
 // solver on N seeded scenes of 3,000 points at that outlier share, with 95 % Wilson intervals and
 // the clean-sample ceiling of uniform three-point sampling (see successSweep()).
+// --accuracy_scenes=N limits the accuracy pass (the success and med_rot_err columns) to the first
+// N scenes of each row: the ctest smoke run uses 2, which keeps it to about a tenth of the time.
 // Under AddressSanitizer the top-level CMakeLists.txt keeps Eigen's malloc (OpenGV's ABI).
 #include <benchmark/benchmark.h>
 
@@ -261,10 +263,12 @@ struct Accuracy
 {
     double median = 0.0, worst = 0.0;
     int successes = 0;
+    int instances = 0;  //!< the instances of the pass
 };
 
-// The untimed accuracy pass of one (solver, scene), computed once.
-const Accuracy& accuracy(Solver solver, int scene)
+// The untimed accuracy pass of one (solver, scene) over its first `count` instances, computed
+// once (count is the same for the whole run).
+const Accuracy& accuracy(Solver solver, int scene, int count)
 {
     static std::mutex mutex;
     static std::map<std::pair<int, int>, Accuracy> cache;
@@ -276,22 +280,24 @@ const Accuracy& accuracy(Solver solver, int scene)
     std::vector<double> e;
     Outputs o;
     Accuracy a;
-    for (const auto& in : scenes().byScene[static_cast<size_t>(scene)])
+    const auto& instances = scenes().byScene[static_cast<size_t>(scene)];
+    for (size_t i = 0; i < std::min(instances.size(), static_cast<size_t>(count)); ++i)
     {
-        e.push_back(solveOnce(solver, *in, o));
+        e.push_back(solveOnce(solver, *instances[i], o));
         if (e.back() < 1e-3)
             ++a.successes;
     }
     std::sort(e.begin(), e.end());
     a.median = e.size() % 2 ? e[e.size() / 2] : 0.5 * (e[e.size() / 2 - 1] + e[e.size() / 2]);
     a.worst = e.back();
+    a.instances = static_cast<int>(e.size());
     return cache[key] = a;
 }
 
-void runBenchmark(benchmark::State& state, Solver solver, int scene)
+void runBenchmark(benchmark::State& state, Solver solver, int scene, int accuracyScenes)
 {
     const auto& instances = scenes().byScene[static_cast<size_t>(scene)];
-    const Accuracy& acc = accuracy(solver, scene);  // before the timed loop
+    const Accuracy& acc = accuracy(solver, scene, accuracyScenes);  // before the timed loop
     const size_t timed = static_cast<size_t>(kScenes[scene].timed);
     CV_Assert(timed >= 1 && timed <= instances.size());
     Outputs o;
@@ -311,7 +317,7 @@ void runBenchmark(benchmark::State& state, Solver solver, int scene)
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(timed));
     state.counters["rot_err"] = calls ? errSum / static_cast<double>(calls) : 0.0;
     state.counters["med_rot_err"] = acc.median;
-    state.counters["success"] = static_cast<double>(acc.successes) / kScenes[scene].instances;
+    state.counters["success"] = static_cast<double>(acc.successes) / acc.instances;
 }
 
 std::string benchmarkName(Solver solver, int scene)
@@ -390,6 +396,7 @@ int main(int argc, char** argv)
     int sweepScenes = 0;
     double sweepOutliers = 0.95;
     std::string sweepSolver;
+    int accuracyScenes = std::numeric_limits<int>::max();
     int kept = 1;
     for (int i = 1; i < argc; ++i)
     {
@@ -400,24 +407,27 @@ int main(int argc, char** argv)
             sweepOutliers = std::stod(a.substr(19));
         else if (a.rfind("--success_solver=", 0) == 0)
             sweepSolver = a.substr(17);
+        else if (a.rfind("--accuracy_scenes=", 0) == 0)
+            accuracyScenes = std::max(1, std::stoi(a.substr(18)));
         else
             argv[kept++] = argv[i];
     }
     argc = kept;
     if (sweepScenes > 0)
         return successSweep(sweepScenes, sweepOutliers, sweepSolver);
-    const auto prepare = [] {
+    const auto prepare = [accuracyScenes] {
         cv::setNumThreads(
             1);          // one thread for every solver (cv::solvePnPRansac uses no more anyway)
         (void)scenes();  // generate the instances and build the OpenGV adapters before timing
         for (int s = 0; s < kSceneCount; ++s)
             for (Solver solver : kSolvers)
-                benchmark::RegisterBenchmark(
-                    benchmarkName(solver, s).c_str(),
-                    [solver, s](benchmark::State& st) { runBenchmark(st, solver, s); })
+                benchmark::RegisterBenchmark(benchmarkName(solver, s).c_str(),
+                                             [solver, s, accuracyScenes](benchmark::State& st) {
+                                                 runBenchmark(st, solver, s, accuracyScenes);
+                                             })
                     ->Unit(benchmark::kMicrosecond);
     };
-    const auto after = [](const resection_perf::RatioReporter& reporter) {
+    const auto after = [accuracyScenes](const resection_perf::RatioReporter& reporter) {
         std::printf(
             "settings of every solver: threshold %.1f px, confidence %.3f, maxIterations %d, "
             "one thread\n",
@@ -430,12 +440,12 @@ int main(int argc, char** argv)
                 const double ns = reporter.nanoseconds(benchmarkName(solver, s));
                 if (ns < 0.0)
                     continue;
-                const Accuracy& a = accuracy(solver, s);
+                const Accuracy& a = accuracy(solver, s, accuracyScenes);
                 std::printf(
                     "accuracy %-30s median rot err %.3g rad, worst %.3g rad, %2d/%d within 1e-3 "
                     "rad, ours/this time %.3f\n",
-                    benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes,
-                    kScenes[s].instances, oursNs >= 0.0 ? oursNs / ns : -1.0);
+                    benchmarkName(solver, s).c_str(), a.median, a.worst, a.successes, a.instances,
+                    oursNs >= 0.0 ? oursNs / ns : -1.0);
             }
         }
     };

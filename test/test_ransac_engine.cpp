@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The generic RANSAC engine (src/ransac.hpp): its Fischler-Bolles stopping bound against the
+// The generic RANSAC engine (src/ransac_engine.hpp): its Fischler-Bolles stopping bound against the
 // exact probability of an outlier-free sample drawn without replacement, and, through the engine
 // itself on a toy estimator, that the loop keeps drawing until an outlier-free sample has been
-// drawn with the requested confidence. Then the bounds that make every loop terminate (issue 11:
-// (a) every distinct sample drawn, (b) degenerate data, (c) the minimum support) and their stop
+// drawn with the requested confidence. Then the bounds that make every loop terminate
+// ((a) every distinct sample drawn, (b) degenerate data, (c) the minimum support) and their stop
 // reasons, on the toy and through both front ends (solvePnPRansac, findRelativeOrientation) with
 // maxIterations = INT_MAX on the inputs that used to hang, each under a 10 s guard so that a
-// regression fails instead of hanging; and both front ends on four threads at once. The SPRT
-// (issue 14): its error rates against Wald's bound, and the bounds with its acceptance 1 - 1/A.
+// regression fails instead of hanging; and both front ends on four threads at once. The SPRT:
+// its error rates against Wald's bound, and the bounds with its acceptance 1 - 1/A.
 // Under AddressSanitizer Eigen replaces malloc by its own aligned allocation; the test executable
 // links OpenGV, built without it, so every file of it that includes Eigen makes the same choice
 // (see test_p3p_random.cpp). Before the first Eigen include.
@@ -55,9 +55,24 @@ double allInlierProbability(int inliers, int n, int s)
     return std::exp(logChoose(inliers, s) - logChoose(n, s));
 }
 
-int iterationsFor(double confidence, double probability)
+/* Whether k draws meet the definition of the Fischler-Bolles bound for an outlier-free sample of
+ * probability P: k is the fewest draws that miss every outlier-free sample with probability at
+ * most 1 - confidence, (1 - P)^k <= 1 - confidence < (1 - P)^(k - 1). Evaluated as a power of
+ * 1 - P, not through the bound's ceil(log / log) formula; `slack` is a relative tolerance on the
+ * two miss probabilities, for rounding near a tie. */
+::testing::AssertionResult isFewestDrawsFor(int k, double probability, double confidence,
+                                            double slack = 1e-9)
 {
-    return static_cast<int>(std::ceil(std::log(1.0 - confidence) / std::log1p(-probability)));
+    const double miss = std::pow(1.0 - probability, k);
+    const double missBefore = std::pow(1.0 - probability, k - 1);
+    const double allowed = 1.0 - confidence;
+    if (!(miss <= allowed * (1.0 + slack)))
+        return ::testing::AssertionFailure()
+               << k << " draws miss with probability " << miss << " > " << allowed;
+    if (k > 1 && !(missBefore > allowed * (1.0 - slack)))
+        return ::testing::AssertionFailure() << k - 1 << " draws already miss with probability "
+                                             << missBefore << " <= " << allowed;
+    return ::testing::AssertionSuccess();
 }
 
 TEST(RansacEngine, StoppingBoundUsesSamplingWithoutReplacement)
@@ -77,13 +92,19 @@ TEST(RansacEngine, StoppingBoundUsesSamplingWithoutReplacement)
                     EXPECT_EQ(k, 1);
                     continue;
                 }
-                const int expected = std::max(1, iterationsFor(0.99, p));
-                // ceil() of nearly equal numbers: allow one sample of rounding.
-                EXPECT_LE(std::abs(k - expected), 1) << "s " << s << " n " << n << " w " << w;
+                EXPECT_TRUE(isFewestDrawsFor(k, p, 0.99)) << "s " << s << " n " << n << " w " << w;
+                // Not the bound of w^s (sampling with replacement, which stops too early): the
+                // two differ wherever s / n matters.
+                if (n <= 30 && s == 8)
+                {
+                    EXPECT_FALSE(isFewestDrawsFor(k, std::pow(w, s), 0.99))
+                        << "s " << s << " n " << n << " w " << w;
+                }
             }
-    // Large n: the hypergeometric probability tends to w^s.
+    // Large n: the hypergeometric probability tends to w^s; the bound meets w^s's definition
+    // within a percent of the miss probability.
     const int k = core::requiredIterations(0.999, 400000, 1000000, 8, cap);
-    EXPECT_NEAR(k, iterationsFor(0.999, std::pow(0.4, 8)), 0.001 * k);
+    EXPECT_TRUE(isFewestDrawsFor(k, std::pow(0.4, 8), 0.999, 0.01)) << k;
     // Fewer inliers than a sample, or none: the cap.
     EXPECT_EQ(core::requiredIterations(0.99, 7, 100, 8, 5000), 5000);
     EXPECT_EQ(core::requiredIterations(0.99, 0, 100, 3, 5000), 5000);
@@ -253,7 +274,7 @@ TEST(RansacTermination, BoundsOfTheLoop)
     // (b): 690,773 degenerate samples in a row at p = 0.999 (a share of non-degenerate samples of
     // 1e-5 would leave such a run with probability 0.001).
     const double d = core::degenerateRun(0.999);
-    EXPECT_EQ(d, std::ceil(std::log(0.001) / std::log1p(-1e-5)));
+    EXPECT_EQ(d, 690773.0);
     EXPECT_LE(std::pow(1.0 - 1e-5, d), 0.001);
     EXPECT_GT(std::pow(1.0 - 1e-5, d - 1), 0.001);
 }
@@ -373,7 +394,7 @@ TEST(RansacTermination, EveryStopReasonOnTheToy)
 }
 
 // =================================================================================================
-// The SPRT (issue 14): Wald's error bound, the cost of a rejection, and the same answer on the toy
+// The SPRT: Wald's error bound, the cost of a rejection, and the same answer on the toy
 // =================================================================================================
 
 // A toy of n points, `inliers` of them (at seeded random positions) with the value 0.

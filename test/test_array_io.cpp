@@ -2,7 +2,7 @@
 // Copyright 2026 The resection authors.
 // The argument glue shared by every public function (src/array_io.*): output writers (fixed
 // types, fixed sizes, pre-allocated ROIs), the supported range and its scale-invariance, and the
-// messages. Each case is a regression of a defect found by the hostile-input campaign of issue 11.
+// messages. Each case is a regression of a defect found by the hostile-input campaign (test/fuzz/).
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>

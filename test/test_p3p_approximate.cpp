@@ -243,7 +243,7 @@ TEST(P3PApproximate, RecoversNoisyPosesNearTheDangerCylinder)
 
 TEST(P3PApproximate, FindsAtLeastWhatP3PKneipFindsAtOnePixel)
 {
-    // The target of issue 14 at 1 px (f = 800 px): the best solution within tau at least as often
+    // At 1 px (f = 800 px): the best solution within tau at least as often
     // as p3p_kneip's (which returns a pose for the real part of every complex root), on General
     // and on the danger-cylinder rows farther out than the test above (rho 0.1 was the row where
     // the least-squares candidate alone fell 1.3 points short of p3p_kneip, 20,000 instances).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The robust pose of issue 3: cv::resection::solvePnPRansac (Zeng-Wang P3P in the Fischler-Bolles
+// The robust pose: cv::resection::solvePnPRansac (Zeng-Wang P3P in the Fischler-Bolles
 // RANSAC engine of src/ransac.hpp) on the seeded scenes of test/common/pnp_scenes.hpp (3,000
 // points, 0.15 px Gaussian noise on the inliers, outliers uniform in the 640 x 480 image), and the
 // same scenes through cv::solvePnPRansac (SOLVEPNP_P3P, SOLVEPNP_AP3P, the UsacParams overload with
@@ -18,7 +18,7 @@
 //  - "success" (cross-check): a pose was returned and its rotation error is below 1e-3 rad;
 //  - "median rotation error" of a solver at a ratio: over all seeds of that ratio, a run without a
 //    pose counted as +inf.
-// Seeds: 20 per ratio in Release (the issue's protocol). Two exceptions, both printed:
+// Seeds: 20 per ratio in Release (the protocol). Two exceptions, both printed:
 //  - cv::solvePnPRansac P3P/AP3P and OpenGV score every sample on all 3,000 points; at ratio 0.1
 //    (69,000 samples) one call costs 6-7 s, so 20 seeds would take ~400 s of CPU. At that ratio
 //    these three run on the first kSlowPeerSeeds (2) seeds; their successes are compared with ours
@@ -443,10 +443,11 @@ void printCell(const std::string& context, const std::string& solver, const Cell
 }
 
 // =================================================================================================
-// The issue's bar for ours alone, on the whole sweep
+// Ours alone, on the whole sweep: on every seed of every ratio a pose within 1e-3 rad that keeps at
+// least 99 % of the true inliers
 // =================================================================================================
 
-TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
+TEST(PnPRansacSweep, EveryRatioReturnsTheTruePoseAndNearlyAllTrueInliers)
 {
     if (kSanitized)
         std::cout << "[ stats    ] AddressSanitizer build: " << kSeedsPerRatio
@@ -497,7 +498,7 @@ TEST(PnPRansacSweep, EveryRatioMeetsTheIssueBar)
     }
 }
 
-// Issue 14: the defaults (2 px, confidence 0.999, at most 10,000 samples) hold at 90 % outliers on
+// The defaults (2 px, confidence 0.999, at most 10,000 samples) hold at 90 % outliers on
 // the scenes of perf/perf_pnp_ransac.cpp (3,000 points, 0.5 px noise): every one of 20 seeded
 // scenes gives the pose, and the loop ends by its confidence, not by the cap. Samples of four
 // (the old veto of the fourth point) needed log(0.001) / log(1 - 0.1^4) ~ 69,000 samples and
@@ -854,7 +855,7 @@ TEST(PnPRansacOptions, ScoringAndOptimisationVariantsAllSucceed)
 }
 
 // With refine on, the returned pose minimises the Cauchy loss sum c^2 log(1 + e^2 / c^2) of the
-// reprojection errors e of its inliers, c = 2 threshold (issue 14), whatever the score: no
+// reprojection errors e of its inliers, c = 2 threshold, whatever the score: no
 // perturbation of the pose (1e-6 rad about each axis, 1e-6 units along each axis, both signs)
 // lowers that loss, computed here in pixels through K, independently of the module. Without the
 // loss (least squares) the pose would fail it: the check is printed for the least-squares fit
@@ -1330,7 +1331,6 @@ TEST(PnPRansacReport, ReportMatchesTheReturnedPose)
                 EXPECT_GE(r.report.iterations, 1);
                 EXPECT_LE(r.report.iterations, p.maxIterations);
                 EXPECT_GE(r.report.modelsScored, 1);
-                EXPECT_GE(r.report.degenerateSamples, 0);
                 EXPECT_LE(r.report.degenerateSamples, r.report.iterations);
                 EXPECT_GT(r.report.rmsError, 0.0);
                 EXPECT_LE(r.report.rmsError, threshold);

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <opencv2/calib3d.hpp>
 
@@ -92,12 +94,32 @@ Adjusted approximateAndAdjust(const CalibrationBlock& b, InputArray control,
     return a;
 }
 
-std::vector<double> interiorValues(const InteriorOrientation& io)
+// The interior-orientation parameters by name: `cornerPower`, the power of the format's
+// half-diagonal by which the parameter's effect grows toward the corner; `estimated`, whether
+// the default adjustment estimates it (eq. 36: c x0 y0 K1 K2 P1 P2; K3, B1, B2 stay fixed).
+struct InteriorParameter
 {
-    return {io.c, io.x0, io.y0, io.K1, io.K2, io.K3, io.P1, io.P2, io.B1, io.B2};
-}
+    const char* name;
+    double InteriorOrientation::*value;
+    int cornerPower;
+    bool estimated;
+};
+const InteriorParameter kInteriorParameters[] = {
+    {"c", &InteriorOrientation::c, 0, true},    {"x0", &InteriorOrientation::x0, 0, true},
+    {"y0", &InteriorOrientation::y0, 0, true},  {"K1", &InteriorOrientation::K1, 3, true},
+    {"K2", &InteriorOrientation::K2, 5, true},  {"K3", &InteriorOrientation::K3, 7, false},
+    {"P1", &InteriorOrientation::P1, 2, true},  {"P2", &InteriorOrientation::P2, 2, true},
+    {"B1", &InteriorOrientation::B1, 1, false}, {"B2", &InteriorOrientation::B2, 1, false},
+};
 
-const char* const kNames[] = {"c", "x0", "y0", "K1", "K2", "K3", "P1", "P2", "B1", "B2"};
+std::vector<InteriorParameter> estimatedParameters()
+{
+    std::vector<InteriorParameter> v;
+    for (const InteriorParameter& p : kInteriorParameters)
+        if (p.estimated)
+            v.push_back(p);
+    return v;
+}
 
 TEST(BundleSynthetic, NoiseFreeRecoversTable2InteriorOrientationFromTheApproximations)
 {
@@ -107,33 +129,35 @@ TEST(BundleSynthetic, NoiseFreeRecoversTable2InteriorOrientationFromTheApproxima
     EXPECT_EQ(a.report.datum, BUNDLE_DATUM_FREE);
     EXPECT_LT(a.report.sigma0, 1e-6);
     EXPECT_GT(a.report.initialRmsError, 1.0);  // Table 2 distortion: 5.7 px radial at 115 mm
-    const std::vector<double> est = interiorValues(a.cal[0]),
-                              truth = interiorValues(trueInterior(b));
+    const InteriorOrientation& est = a.cal[0];
+    const InteriorOrientation truth = trueInterior(b);
     // 1e-7 of the value's effect at the format corner (s = 163 mm half-diagonal)
     const double s = 0.5 * std::hypot(230.0, 230.0);
-    const double effect[] = {1,     1,     1, s * s * s, std::pow(s, 5), std::pow(s, 7),
-                             s * s, s * s, s, s};
-    for (int k = 0; k < 10; ++k)
-        EXPECT_LT(std::abs(est[k] - truth[k]) * effect[k], 1e-7)
-            << kNames[k] << " " << est[k] << " vs " << truth[k];
+    for (const InteriorParameter& p : kInteriorParameters)
+        EXPECT_LT(std::abs(est.*p.value - truth.*p.value) * std::pow(s, p.cornerPower), 1e-7)
+            << p.name << " " << est.*p.value << " vs " << truth.*p.value;
 }
 
 TEST(BundleSynthetic, ControlDatumMatchesTheTruthWithinThreeSigmaIn95PercentOfSeeds)
 {
     const int seeds = 100;
-    int inside[7] = {0}, pointsInside = 0, pointsAll = 0, centresInside = 0, centresAll = 0;
-    const int used[7] = {0, 1, 2, 3, 4, 6, 7};  // eq. 36: c x0 y0 K1 K2 P1 P2
+    const std::vector<InteriorParameter> estimated = estimatedParameters();
+    std::vector<int> inside(estimated.size(), 0);  // by parameter of `estimated`
+    int pointsInside = 0, pointsAll = 0, centresInside = 0, centresAll = 0;
     for (int seed = 1; seed <= seeds; ++seed)
     {
         const CalibrationBlock b = resection_test::makeCalibrationBlock(0.1, true, seed);  // 1 um
         const Adjusted a = approximateAndAdjust(b, syntheticControl(b), BundleOptions());
         ASSERT_TRUE(a.report.precisionsComputed) << a.report.message;
         ASSERT_EQ(a.report.datum, BUNDLE_DATUM_CONTROL);
-        const std::vector<double> est = interiorValues(a.cal[0]),
-                                  sd = interiorValues(a.report.cameraSigmas[0]),
-                                  truth = interiorValues(trueInterior(b));
-        for (int k = 0; k < 7; ++k)
-            inside[k] += std::abs(est[used[k]] - truth[used[k]]) <= 3 * sd[used[k]];
+        const InteriorOrientation& est = a.cal[0];
+        const InteriorOrientation& sd = a.report.cameraSigmas[0];
+        const InteriorOrientation truth = trueInterior(b);
+        for (size_t k = 0; k < estimated.size(); ++k)
+        {
+            const auto value = estimated[k].value;
+            inside[k] += std::abs(est.*value - truth.*value) <= 3 * sd.*value;
+        }
         for (int p = 0; p < a.ids.rows; ++p)
         {
             const Vec3d& X = b.points[a.ids.at<int>(p) - b.pointIds.front()];
@@ -151,15 +175,17 @@ TEST(BundleSynthetic, ControlDatumMatchesTheTruthWithinThreeSigmaIn95PercentOfSe
                 centresInside += std::abs(a.images[k].centre[j] - b.centres[k][j]) <=
                                  3 * a.images[k].centreSigma[j];
     }
-    for (int k = 0; k < 7; ++k)
-        EXPECT_GE(inside[k], 95) << kNames[used[k]] << ": " << inside[k] << " of " << seeds;
+    std::string coverage;
+    for (size_t k = 0; k < estimated.size(); ++k)
+    {
+        EXPECT_GE(inside[k], 95) << estimated[k].name << ": " << inside[k] << " of " << seeds;
+        coverage += std::string(k ? " " : "") + estimated[k].name + " " + std::to_string(inside[k]);
+    }
     EXPECT_GE(pointsInside, 0.95 * pointsAll) << pointsInside << " of " << pointsAll;
     EXPECT_GE(centresInside, 0.95 * centresAll) << centresInside << " of " << centresAll;
     std::printf(
-        "[ bundle   ] 3-sigma coverage over %d seeds: c %d x0 %d y0 %d K1 %d K2 %d P1 %d "
-        "P2 %d, points %.1f %%, centres %.1f %%\n",
-        seeds, inside[0], inside[1], inside[2], inside[3], inside[4], inside[5], inside[6],
-        100.0 * pointsInside / pointsAll, 100.0 * centresInside / centresAll);
+        "[ bundle   ] 3-sigma coverage over %d seeds: %s, points %.1f %%, centres %.1f %%\n", seeds,
+        coverage.c_str(), 100.0 * pointsInside / pointsAll, 100.0 * centresInside / centresAll);
 }
 
 TEST(BundleSynthetic, SameOptimumFromTheApproximationsAndFromThePerturbedTruth)
@@ -197,10 +223,9 @@ TEST(BundleSynthetic, SameOptimumFromTheApproximationsAndFromThePerturbedTruth)
                  rep);
     ASSERT_TRUE(rep.converged) << rep.message;
     EXPECT_NEAR(rep.sigma0, a.report.sigma0, 1e-9 * a.report.sigma0);
-    const std::vector<double> e1 = interiorValues(a.cal[0]), e2 = interiorValues(cal[0]),
-                              sd = interiorValues(a.report.cameraSigmas[0]);
-    for (int k : {0, 1, 2, 3, 4, 6, 7})
-        EXPECT_LT(std::abs(e1[k] - e2[k]), 1e-4 * sd[k]) << kNames[k];
+    const InteriorOrientation &e1 = a.cal[0], &e2 = cal[0], &sd = a.report.cameraSigmas[0];
+    for (const InteriorParameter& p : estimatedParameters())
+        EXPECT_LT(std::abs(e1.*p.value - e2.*p.value), 1e-4 * sd.*p.value) << p.name;
     ASSERT_EQ(outX.rows, a.points.rows);
     EXPECT_LT(norm(outX, a.points, NORM_INF), 1e-4 * 1e-3);  // 1e-4 of a 1 mm sigma
 }
@@ -220,18 +245,18 @@ TEST(BundleSynthetic, InteriorOrientationDoesNotDependOnTheDatum)
     // Minimal constraints and the free network: the same residuals and interior orientation, and
     // (datum-invariant) the same standard deviations of the interior orientation.
     EXPECT_NEAR(minimal.report.sigma0, free.report.sigma0, 1e-8 * free.report.sigma0);
-    const std::vector<double> m = interiorValues(minimal.cal[0]), f = interiorValues(free.cal[0]),
-                              ms = interiorValues(minimal.report.cameraSigmas[0]),
-                              fs = interiorValues(free.report.cameraSigmas[0]),
-                              cs = interiorValues(fixedControl.report.cameraSigmas[0]),
-                              c = interiorValues(fixedControl.cal[0]);
-    for (int k : {0, 1, 2, 3, 4, 6, 7})
+    for (const InteriorParameter& p : estimatedParameters())
     {
-        EXPECT_LT(std::abs(m[k] - f[k]), 1e-4 * fs[k]) << kNames[k];
-        EXPECT_NEAR(ms[k], fs[k], 1e-3 * fs[k]) << kNames[k];
+        const double m = minimal.cal[0].*p.value, f = free.cal[0].*p.value,
+                     ms = minimal.report.cameraSigmas[0].*p.value,
+                     fs = free.report.cameraSigmas[0].*p.value,
+                     cs = fixedControl.report.cameraSigmas[0].*p.value,
+                     c = fixedControl.cal[0].*p.value;
+        EXPECT_LT(std::abs(m - f), 1e-4 * fs) << p.name;
+        EXPECT_NEAR(ms, fs, 1e-3 * fs) << p.name;
         // 4 fixed control points constrain a little more: the same values within their sigma.
-        EXPECT_LT(std::abs(c[k] - f[k]), fs[k]) << kNames[k];
-        EXPECT_LE(cs[k], fs[k] * 1.001) << kNames[k];
+        EXPECT_LT(std::abs(c - f), fs) << p.name;
+        EXPECT_LE(cs, fs * 1.001) << p.name;
     }
 }
 
@@ -400,7 +425,7 @@ TEST(BundleRealBlock, SelfCalibrationWithAndWithoutControl)
     // sigma0: the free network is the controlled one without 5 constraints, so it cannot fit
     // worse; the two differ by 1.1 standard deviations of sigma0 (sigma0 / sqrt(2 redundancy)):
     // the nominal corners are 0.6 mm off the block's own shape (chi^2 of the control ~100 on 5
-    // degrees of freedom), more than the 1 sigma of the issue, within 2.
+    // degrees of freedom), more than 1 sigma, within 2.
     const double sigmaOfSigma0 = c.report.sigma0 / std::sqrt(2.0 * c.report.redundancy);
     EXPECT_LE(f.report.sigma0, c.report.sigma0);
     EXPECT_NEAR(f.report.sigma0, c.report.sigma0, 2 * sigmaOfSigma0);

@@ -911,7 +911,11 @@ TEST(P3PDangerCylinder, OursMissesNoMoreThanOpenCV)
         for (const Stats& s : pst)
             printStats(ctx.str(), s);
         oursTotal += ours.missed.size();
-        cvTotal += pst[0].missed.size();
+        const auto cvP3P = std::find_if(pst.begin(), pst.end(), [](const Stats& s) {
+            return s.name == "cv::solveP3P SOLVEPNP_P3P";
+        });
+        ASSERT_NE(cvP3P, pst.end());
+        cvTotal += cvP3P->missed.size();
         EXPECT_EQ(ours.threw, 0u) << ctx.str() << " " << failures.text("exception");
         EXPECT_EQ(ours.tooMany, 0u) << ctx.str() << " " << failures.text("more than 4 solutions");
         EXPECT_EQ(ours.badResidual, 0u) << ctx.str() << " " << failures.text("residual");

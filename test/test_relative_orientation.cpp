@@ -651,10 +651,18 @@ TEST(RelativeKernel, LinearStepSvdAgainstThePaperLiteralForm)
         const char* name;
         bool svd, hartley;
     };
-    const Variant variants[4] = {{"SVD of X + Hartley (default)", true, true},
-                                 {"SVD of X", true, false},
-                                 {"eig(X^T X) + Hartley", false, true},
-                                 {"eig(X^T X) (paper literal)", false, false}};
+    enum VariantName
+    {
+        kSvdHartley,
+        kSvd,
+        kEigHartley,
+        kEigLiteral
+    };
+    Variant variants[4];
+    variants[kSvdHartley] = {"SVD of X + Hartley (default)", true, true};
+    variants[kSvd] = {"SVD of X", true, false};
+    variants[kEigHartley] = {"eig(X^T X) + Hartley", false, true};
+    variants[kEigLiteral] = {"eig(X^T X) (paper literal)", false, false};
     for (int lens = 0; lens < 2; ++lens)
         for (int points : {8, 12, 50})
         {
@@ -699,9 +707,9 @@ TEST(RelativeKernel, LinearStepSvdAgainstThePaperLiteralForm)
                           << err[v].back() << std::setprecision(6) << std::endl;
             }
             // The SVD keeps the noise-free error at rounding level; the literal form does not.
-            EXPECT_LT(err[0].back(), 1e-10);
-            EXPECT_LT(err[1].back(), 1e-10);
-            EXPECT_GT(err[3].back(), 10.0 * err[0].back());
+            EXPECT_LT(err[kSvdHartley].back(), 1e-10);
+            EXPECT_LT(err[kSvd].back(), 1e-10);
+            EXPECT_GT(err[kEigLiteral].back(), 10.0 * err[kSvdHartley].back());
         }
 }
 

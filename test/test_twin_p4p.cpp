@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +55,13 @@ int trials(int n) { return std::max(4, n / kTrialDivisor); }
 
 const int kMethods[3] = {cv::resection::TWIN_P4P_VIRTUAL_BASIS,
                          cv::resection::TWIN_P4P_LEAST_SQUARES, cv::resection::TWIN_P4P_PAPER};
+// Positions in kMethods, for the tables of figures indexed like it.
+enum MethodIndex
+{
+    kVirtualBasis = 0,
+    kLeastSquares = 1,
+    kPaper = 2
+};
 const char* methodName(int m)
 {
     switch (m)
@@ -783,8 +791,12 @@ struct NoiseCase
 
 struct NoiseFigures
 {
-    double method[3] = {0, 0, 0};  // medians, by kMethods order
+    double method[3] = {0, 0, 0};  // medians, by kMethods order (read through the names below)
     double triTrue = 0, triP3P = 0;
+
+    double virtualBasis() const { return method[kVirtualBasis]; }
+    double leastSquares() const { return method[kLeastSquares]; }
+    double paper() const { return method[kPaper]; }
 };
 
 NoiseFigures measureNoise(const NoiseCase& c, int scenes, std::uint64_t seed)
@@ -842,7 +854,8 @@ TEST(TwinP4PNoise, HalfPixelAgainstTriangulatePointsPerGeometry)
         {"aerial 60 %, P3P4 along the base", TwinGeometry::Aerial, nan, nan, true},
     };
     const int scenes = 150;
-    std::vector<NoiseFigures> figs;
+    std::map<std::string, NoiseFigures> figs;  // by case name
+    const auto fig = [&](const std::string& name) -> const NoiseFigures& { return figs.at(name); };
     stats(
         std::string("0.5 px noise, ") + std::to_string(scenes) +
         " scenes x 20 points per geometry" +
@@ -851,7 +864,7 @@ TEST(TwinP4PNoise, HalfPixelAgainstTriangulatePointsPerGeometry)
     for (const NoiseCase& c : cases)
     {
         const NoiseFigures f = measureNoise(c, scenes, kSeed + 3);
-        figs.push_back(f);
+        figs[c.name] = f;
         std::ostringstream os;
         os << std::left << std::setw(50) << c.name << std::right << " triangulate true "
            << fmt(f.triTrue) << ", p3p " << fmt(f.triP3P);
@@ -862,31 +875,33 @@ TEST(TwinP4PNoise, HalfPixelAgainstTriangulatePointsPerGeometry)
                    << ")";
         stats(os.str());
         ::testing::Test::RecordProperty(std::string("vb_over_p3p_") + std::to_string(figs.size()),
-                                        std::to_string(f.method[0] / f.triP3P));
+                                        std::to_string(f.virtualBasis() / f.triP3P));
     }
     // The default stays at the accuracy of triangulation with resected poses in every geometry
     // (measured 0.72-0.88) and within 2.5x of triangulation with the true poses (1.4-2.3, the
     // poses from four noisy points are the difference); it does not care how flat the known
     // tetrahedron is (coplanar vs well-shaped: 1.27x).
-    for (size_t i = 0; i < figs.size(); ++i)
+    for (const NoiseCase& c : cases)
     {
-        EXPECT_LT(figs[i].method[0], 1.15 * figs[i].triP3P) << cases[i].name;
-        if (std::isnan(cases[i].epipolarOffset))  // not the special plane
+        EXPECT_LT(fig(c.name).virtualBasis(), 1.15 * fig(c.name).triP3P) << c.name;
+        if (std::isnan(c.epipolarOffset))  // not the special plane
         {
-            EXPECT_LT(figs[i].method[0], 2.5 * figs[i].triTrue) << cases[i].name;
+            EXPECT_LT(fig(c.name).virtualBasis(), 2.5 * fig(c.name).triTrue) << c.name;
         }
     }
-    EXPECT_LT(figs[6].method[0], 1.5 * figs[0].method[0]);
+    const NoiseFigures& closeRange = fig("close-range");
+    EXPECT_LT(fig("close-range coplanar").virtualBasis(), 1.5 * closeRange.virtualBasis());
     // The paper's form loses accuracy as the tetrahedron flattens, about as 1 / thickness
     // (t = 0.1 -> 0.01: measured 8x), and is singular with P3 P4 in the epipolar plane (170x the
     // default there); the least-squares form on the real tetrahedron sits in between.
-    EXPECT_GT(figs[4].method[2], 4.0 * figs[2].method[2]);
-    EXPECT_GT(figs[7].method[2], 50.0 * figs[7].method[0]);
-    EXPECT_GT(figs[0].method[2], 1.2 * figs[0].method[0]);
-    EXPECT_LT(figs[0].method[1], figs[0].method[2]);
+    EXPECT_GT(fig("close-range t=0.01").paper(), 4.0 * fig("close-range t=0.1").paper());
+    const NoiseFigures& epipolar = fig("close-range, P3P4 near the epipolar plane (1e-3)");
+    EXPECT_GT(epipolar.paper(), 50.0 * epipolar.virtualBasis());
+    EXPECT_GT(closeRange.paper(), 1.2 * closeRange.virtualBasis());
+    EXPECT_LT(closeRange.leastSquares(), closeRange.paper());
     // Aerial: with the known points labelled around the model so that P3 P4 runs along the base,
     // every epipolar plane is nearly parallel to P3 P4 and the paper's form fails for all points.
-    EXPECT_GT(figs[10].method[2], 10.0 * figs[8].method[2]);
+    EXPECT_GT(fig("aerial 60 %, P3P4 along the base").paper(), 10.0 * fig("aerial 60 %").paper());
 }
 
 // The per-point quality flags the weak points of the paper's form: near its singular configuration
@@ -966,7 +981,7 @@ TEST(TwinP4PNoise, SyntheticAerialTable2)
             ++count;
         }
     }
-    double rms[3][3], rmsColl[3];
+    double rms[3][3], rmsColl[3];  // [method (kMethods order)][axis X, Y, Z]
     for (int a = 0; a < 3; ++a)
     {
         rmsColl[a] = std::sqrt(sumColl[a] / count);
@@ -985,8 +1000,9 @@ TEST(TwinP4PNoise, SyntheticAerialTable2)
     // As in the paper, the barycentric default is as good as the collinear solution (per axis
     // within 25 %); the paper's form is not, on a flat aerial tetrahedron.
     for (int a = 0; a < 3; ++a)
-        EXPECT_LT(rms[0][a], 1.25 * rmsColl[a]) << "axis " << a;
-    EXPECT_GT(rms[2][2], 3.0 * rmsColl[2]);
+        EXPECT_LT(rms[kVirtualBasis][a], 1.25 * rmsColl[a]) << "axis " << a;
+    const int kZ = 2;
+    EXPECT_GT(rms[kPaper][kZ], 3.0 * rmsColl[kZ]);
 }
 
 // ================================================================================================
@@ -1150,8 +1166,8 @@ TEST(TwinP4PTheodolite, NoisyDirectionsAcrossTheHorizon)
           " | virtual-basis " + fmt(median(e[0])) + " (x" + fmt(median(e[0]) / median(ref)) +
           "), least-squares " + fmt(median(e[1])) + " (x" + fmt(median(e[1]) / median(ref)) +
           "), paper " + fmt(median(e[2])) + " (x" + fmt(median(e[2]) / median(ref)) + ")");
-    EXPECT_LT(median(e[0]), 2.5 * median(ref));
-    EXPECT_LE(median(e[0]), median(e[2]));
+    EXPECT_LT(median(e[kVirtualBasis]), 2.5 * median(ref));
+    EXPECT_LE(median(e[kVirtualBasis]), median(e[kPaper]));
 }
 
 // ================================================================================================

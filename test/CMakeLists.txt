@@ -20,12 +20,53 @@ if(RESECTION_TEST_SOURCES)
         target_link_libraries(resection_test PRIVATE opencv_imgcodecs opencv_imgproc)
         target_compile_definitions(resection_test PRIVATE RESECTION_TEST_HAVE_IMGCODECS)
     endif()
+    # Two ctest labels over the one executable (ctest -L unit, ctest -L statistical; scripts/test.sh
+    # runs both):
+    #  - statistical: the tests whose verdict is a statistic of a seeded random sample (a success
+    #    rate, a count against a peer or a bound, a median, an RMS, a coverage, a chi-square) and
+    #    the random sweeps slower than a second; their bounds were measured on that sample. They
+    #    are the GoogleTest filter patterns below (check_labels.cmake fails when one names no test).
+    #  - unit: every other test, fast and deterministic: each case is checked on its own, exactly
+    #    or to a tolerance.
+    set(RESECTION_STATISTICAL_TESTS
+        PnPRansacSweep.*
+        PnPRansacCrossCheck.*
+        PnPRansacOptions.FourthPointCheckAgreesAndCutsTheModelsScored
+        P3PRandom.EverythingAPeerSolvesWeSolveToo
+        P3PDangerCylinder.*
+        P3PApproximate.RecoversNoisyPosesNearTheDangerCylinder
+        P3PApproximate.FindsAtLeastWhatP3PKneipFindsAtOnePixel
+        P3PConditioning.FallsInProportionToTheDistanceFromTheCylinder
+        RelativeOrientation.NoisyPairsAtLeastAsGoodAsFivePoint
+        RelativeOrientation.PlanarScenesClearResultAndAtLeastFivePoint
+        RelativeRansac.OutliersAtLeastAsFindEssentialMat
+        RansacEngine.LoopFindsAnOutlierFreeSampleWithTheRequestedConfidence
+        RansacSprt.GoodModelsAreRejectedWithinWaldsBoundAndBadOnesQuickly
+        BundleSynthetic.ControlDatumMatchesTheTruthWithinThreeSigmaIn95PercentOfSeeds
+        TwinP4PNoise.*
+        TwinP4PTheodolite.NoisyDirectionsAcrossTheHorizon
+        RotationAngles.MillionUniformRotationsRoundTrip
+        RandomSplitMix64.BoundedDrawIsInRangeAndUniform
+        RandomSplitMix64.SamplesAreUniformOverIndicesAndDistinct
+        CalibrationBlock.NoiseHasTheRequestedSigma)
+    list(JOIN RESECTION_STATISTICAL_TESTS ":" _statistical)
     # Listed when ctest runs (not at build time), so a crash at start-up fails a test, not the build.
     gtest_discover_tests(resection_test
+                         TEST_FILTER "-${_statistical}"
                          DISCOVERY_MODE PRE_TEST
                          DISCOVERY_TIMEOUT 120
                          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
                          PROPERTIES TIMEOUT 600 LABELS unit)
+    gtest_discover_tests(resection_test
+                         TEST_FILTER "${_statistical}"
+                         DISCOVERY_MODE PRE_TEST
+                         DISCOVERY_TIMEOUT 120
+                         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                         PROPERTIES TIMEOUT 600 LABELS statistical)
+    add_test(NAME resection_test_labels
+             COMMAND "${CMAKE_COMMAND}" "-DTEST_EXECUTABLE=$<TARGET_FILE:resection_test>"
+                     "-DPATTERNS=${_statistical}" -P "${CMAKE_CURRENT_SOURCE_DIR}/check_labels.cmake")
+    set_tests_properties(resection_test_labels PROPERTIES TIMEOUT 120 LABELS unit)
 else()
     message(STATUS "test/: no test_*.cpp yet: resection_test not built")
 endif()

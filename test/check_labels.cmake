@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The resection authors.
+# cmake -DTEST_EXECUTABLE=<resection_test> -DPATTERNS=<a:b:...> -P check_labels.cmake
+# Fails when one of the ':'-separated GoogleTest filter patterns (names, '*' and '?' wildcards)
+# names no test of the executable: a statistical test renamed or deleted in a source file but not
+# in test/CMakeLists.txt would otherwise move to the `unit` label unnoticed.
+execute_process(COMMAND "${TEST_EXECUTABLE}" --gtest_list_tests
+                OUTPUT_VARIABLE listed RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${TEST_EXECUTABLE} --gtest_list_tests failed (${rc})")
+endif()
+# "Suite.\n  Test\n" per test, parameterised ones with a "  # GetParam() = ..." comment: drop the
+# comments (and any character a CMake list would take apart), then read "Suite.Test" names.
+string(REGEX REPLACE " *#[^\n]*" "" listed "${listed}")
+string(REGEX REPLACE "[][;\\]" "" listed "${listed}")
+string(REPLACE "\n" ";" lines "${listed}")
+set(names "")
+set(suite "")
+foreach(line IN LISTS lines)
+    if(line MATCHES "^([^ ]+\\.)$")
+        set(suite "${CMAKE_MATCH_1}")
+    elseif(line MATCHES "^  +([^ ]+)$")
+        list(APPEND names "${suite}${CMAKE_MATCH_1}")
+    endif()
+endforeach()
+
+string(REPLACE ":" ";" patterns "${PATTERNS}")
+set(missing "")
+foreach(pattern IN LISTS patterns)
+    string(REPLACE "." "\\." regex "${pattern}")
+    string(REPLACE "*" ".*" regex "${regex}")
+    string(REPLACE "?" "." regex "${regex}")
+    set(found FALSE)
+    foreach(name IN LISTS names)
+        if(name MATCHES "^${regex}$")
+            set(found TRUE)
+            break()
+        endif()
+    endforeach()
+    if(NOT found)
+        list(APPEND missing "${pattern}")
+    endif()
+endforeach()
+list(LENGTH names count)
+if(missing)
+    list(JOIN missing ", " missing)
+    message(FATAL_ERROR "statistical test patterns that name none of the ${count} tests: ${missing}")
+endif()
+list(LENGTH patterns patternCount)
+message(STATUS "each of the ${patternCount} statistical test patterns names some of the ${count} tests")

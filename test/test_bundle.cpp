@@ -6,6 +6,7 @@
 // absent): recovery of the truth, calibrated standard deviations, datum invariance, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "calibration_block.hpp"
 #include "expect_throws.hpp"
+#include "interior_parameters.hpp"
 #include "opencv2/resection.hpp"
 
 namespace {
@@ -94,29 +96,17 @@ Adjusted approximateAndAdjust(const CalibrationBlock& b, InputArray control,
     return a;
 }
 
-// The interior-orientation parameters by name: `cornerPower`, the power of the format's
-// half-diagonal by which the parameter's effect grows toward the corner; `estimated`, whether
-// the default adjustment estimates it (eq. 36: c x0 y0 K1 K2 P1 P2; K3, B1, B2 stay fixed).
-struct InteriorParameter
-{
-    const char* name;
-    double InteriorOrientation::*value;
-    int cornerPower;
-    bool estimated;
-};
-const InteriorParameter kInteriorParameters[] = {
-    {"c", &InteriorOrientation::c, 0, true},    {"x0", &InteriorOrientation::x0, 0, true},
-    {"y0", &InteriorOrientation::y0, 0, true},  {"K1", &InteriorOrientation::K1, 3, true},
-    {"K2", &InteriorOrientation::K2, 5, true},  {"K3", &InteriorOrientation::K3, 7, false},
-    {"P1", &InteriorOrientation::P1, 2, true},  {"P2", &InteriorOrientation::P2, 2, true},
-    {"B1", &InteriorOrientation::B1, 1, false}, {"B2", &InteriorOrientation::B2, 1, false},
-};
+using resection_test::InteriorParameter;
+using resection_test::kInteriorParameters;
 
+// The parameters that the default adjustment estimates: eq. 36 (c x0 y0 K1 K2 P1 P2); K3, B1
+// and B2 stay fixed.
 std::vector<InteriorParameter> estimatedParameters()
 {
+    const std::string fixed[] = {"K3", "B1", "B2"};
     std::vector<InteriorParameter> v;
     for (const InteriorParameter& p : kInteriorParameters)
-        if (p.estimated)
+        if (std::find(std::begin(fixed), std::end(fixed), p.name) == std::end(fixed))
             v.push_back(p);
     return v;
 }
@@ -134,7 +124,7 @@ TEST(BundleSynthetic, NoiseFreeRecoversTable2InteriorOrientationFromTheApproxima
     // 1e-7 of the value's effect at the format corner (s = 163 mm half-diagonal)
     const double s = 0.5 * std::hypot(230.0, 230.0);
     for (const InteriorParameter& p : kInteriorParameters)
-        EXPECT_LT(std::abs(est.*p.value - truth.*p.value) * std::pow(s, p.cornerPower), 1e-7)
+        EXPECT_LT(std::abs(est.*p.value - truth.*p.value) * std::pow(s, p.radiusPower), 1e-7)
             << p.name << " " << est.*p.value << " vs " << truth.*p.value;
 }
 

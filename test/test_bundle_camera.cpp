@@ -37,6 +37,7 @@
 #include <gtest/gtest.h>
 
 #include "expect_throws.hpp"
+#include "interior_parameters.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
@@ -248,11 +249,8 @@ TEST(BundleCamera, CorrectImagePointIsEq36InThePublicUnits)
         back.imageSize = io.imageSize;
         back.pixelSize = io.pixelSize;
         bundle::unpackInterior(p, back);
-        const double a[] = {io.c, io.x0, io.y0, io.K1, io.K2, io.K3, io.P1, io.P2, io.B1, io.B2};
-        const double b[] = {back.c,  back.x0, back.y0, back.K1, back.K2,
-                            back.K3, back.P1, back.P2, back.B1, back.B2};
-        for (int k = 0; k < bundle::kInteriorSize; ++k)
-            EXPECT_NEAR(b[k], a[k], 1e-14 * std::abs(a[k])) << bundle::kInteriorNames[k];
+        for (const resection_test::InteriorParameter& q : resection_test::kInteriorParameters)
+            EXPECT_NEAR(back.*q.value, io.*q.value, 1e-14 * std::abs(io.*q.value)) << q.name;
         stats(
             cv::format("eq. 36 through correctImagePoint vs written out: max |difference| / s "
                        "= %.3g",

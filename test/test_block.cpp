@@ -370,34 +370,51 @@ TEST(BlockBadInput, DisconnectedPhotographIsReportedWithItsReason)
         EXPECT_FALSE(images[i].reason.empty());
 }
 
-// Weak links (5.(2): models converging near 90 degrees are unstable) are not used: with a
-// 21-degree limit and model connection only, every connected photograph's partner is within it
-// (by the truth), and a photograph with no such partner says so.
+// Weak links (5.(2): models converging near 90 degrees are unstable) are not used: with model
+// connection only, every connected photograph's partner is within the limit (by the truth), and a
+// photograph with no such partner says so. At 21 degrees the vertical pairs (19.2 deg) pass and
+// the 22.5-degree steps do not, so photographs are refused; at 30 degrees those steps connect.
 TEST(BlockSynthetic, WeakLinksAreAvoided)
 {
     const auto b = resection_test::makeCalibrationBlock(0.5, true, 3);
-    BlockOptions o;
-    o.routes = BLOCK_ROUTE_MODEL_CONNECTION;
-    o.maxConvergenceDeg = 21;  // the vertical pairs (19.2 deg) pass, the 22.5-degree steps do not
-    const SyntheticRun r = runSynthetic(b, syntheticCamera(b, false), o);
-    int weak = 0;
-    for (int k = 0; k < b.images(); ++k)
+    struct Outcome
     {
-        const BlockImage& im = r.images[k];
-        if (im.oriented && im.route == BLOCK_ROUTE_MODEL_CONNECTION)
+        int oriented = 0, connected = 0, weak = 0;
+    };
+    const auto run = [&](double limit) {
+        BlockOptions o;
+        o.routes = BLOCK_ROUTE_MODEL_CONNECTION;
+        o.maxConvergenceDeg = limit;
+        const SyntheticRun r = runSynthetic(b, syntheticCamera(b, false), o);
+        Outcome out;
+        out.oriented = r.oriented;
+        for (int k = 0; k < b.images(); ++k)
         {
-            const Matx33d rel = b.R[k] * b.R[im.partner].t();
-            EXPECT_LE(std::acos(rel(2, 2)) * 180 / CV_PI, 21.0 + 1.0) << "photo " << k + 1;
+            const BlockImage& im = r.images[k];
+            if (im.oriented && im.route == BLOCK_ROUTE_MODEL_CONNECTION)
+            {
+                const Matx33d rel = b.R[k] * b.R[im.partner].t();
+                EXPECT_LE(std::acos(rel(2, 2)) * 180 / CV_PI, limit + 1.0)
+                    << "photo " << k + 1 << ", limit " << limit;
+                ++out.connected;
+            }
+            if (!im.oriented)
+            {
+                EXPECT_NE(im.reason.find("weak link"), std::string::npos) << im.reason;
+                ++out.weak;
+            }
         }
-        if (!im.oriented)
-        {
-            EXPECT_NE(im.reason.find("weak link"), std::string::npos) << im.reason;
-            ++weak;
-        }
-    }
-    std::printf("weak links at 21 deg: %d of %d photographs oriented, %d refused as weak links\n",
-                r.oriented, b.images(), weak);
-    EXPECT_GE(r.oriented, 2);
+        std::printf(
+            "weak links at %g deg: %d of %d photographs oriented (%d by model connection), "
+            "%d refused as weak links\n",
+            limit, r.oriented, b.images(), out.connected, out.weak);
+        return out;
+    };
+    const Outcome strict = run(21.0), loose = run(30.0);
+    EXPECT_GE(strict.oriented, 2);  // the reference pair
+    EXPECT_GT(strict.weak, 0);
+    EXPECT_GT(loose.oriented, strict.oriented);
+    EXPECT_GT(loose.connected, 0);
 }
 
 }  // namespace

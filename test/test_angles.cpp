@@ -368,16 +368,23 @@ TEST(RotationAngles, ExactGimbalLockSetsTheLeftAngleToZero)
         {
             const double u = rng.uniform(-M_PI, M_PI), v = rng.uniform(-M_PI, M_PI);
             const cv::Matx33d P(0, 0, -s, 0, 1, 0, s, 0, 0), W(1, 0, 0, 0, 0, s, 0, -s, 0);
-            const cv::Matx33d M[3] = {omegaExact(u) * P * kappaExact(v),
-                                      kappaExact(u) * P * omegaExact(v),
-                                      kappaExact(u) * W * phiExact(v)};
-            const int left[3] = {0, 2, 2};  // slot of the left factor's angle
-            for (int order : kOrders)
+            struct Lock
+            {
+                int order;
+                cv::Matx33d M;  // a rotation at the lock of `order`
+                int leftSlot;   // slot of the left factor's angle in (Omega, Phi, Kappa)
+            };
+            const Lock locks[] = {
+                {rs::ANGLE_ORDER_OMEGA_PHI_KAPPA, omegaExact(u) * P * kappaExact(v), 0},
+                {rs::ANGLE_ORDER_KAPPA_PHI_OMEGA, kappaExact(u) * P * omegaExact(v), 2},
+                {rs::ANGLE_ORDER_KAPPA_OMEGA_PHI, kappaExact(u) * W * phiExact(v), 2},
+            };
+            for (const Lock& lock : locks)
             {
                 cv::Vec3d a;
-                EXPECT_LT(roundTrip(M[order], order, nullptr, &a), 1e-15) << order;
-                EXPECT_EQ(a[left[order]], 0.0) << order;
-                EXPECT_EQ(a[middleSlot(order)], s * M_PI / 2) << order;
+                EXPECT_LT(roundTrip(lock.M, lock.order, nullptr, &a), 1e-15) << lock.order;
+                EXPECT_EQ(a[lock.leftSlot], 0.0) << lock.order;
+                EXPECT_EQ(a[middleSlot(lock.order)], s * M_PI / 2) << lock.order;
             }
         }
 }

@@ -864,7 +864,7 @@ TEST_P(P3PFamily, NoMisses)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(NotesTable, P3PFamily, ::testing::ValuesIn(kFamilyCases),
+INSTANTIATE_TEST_SUITE_P(RobustnessTable, P3PFamily, ::testing::ValuesIn(kFamilyCases),
                          [](const ::testing::TestParamInfo<FamilyCase>& info) {
                              return std::string(familyName(info.param.family));
                          });

@@ -60,8 +60,8 @@
 
 #include <opencv2/core/eigen.hpp>
 
-#include "eight_point_core.hpp"
 #include "opencv2/resection/relative_orientation.hpp"
+#include "relative_orientation_core.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Hattori-Seki relative orientation (opencv2/resection/relative_orientation.hpp, src/eight_point_core.*):
+// Hattori-Seki relative orientation (opencv2/resection/relative_orientation.hpp and the kernels of
+// src/relative_orientation_core.hpp):
 // conversions, the kernels, the shared examples (test/data/examples_ro_p4p.json), noise-free and
 // noisy synthetic pairs of test/common/stereo_pairs.hpp against cv::findEssentialMat (5-point) +
 // cv::recoverPose, planar scenes, the hole of the paper's selection rule, candidates other than
@@ -43,9 +44,9 @@
 #include <string>
 #include <vector>
 
-#include "eight_point_core.hpp"
 #include "json_data.hpp"
 #include "opencv2/resection/relative_orientation.hpp"
+#include "relative_orientation_core.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// cv:: entry points of the Hattori-Seki relative orientation (eight_point_core.cpp): argument
+// cv:: entry points of the Hattori-Seki relative orientation (relative_orientation_*.cpp): argument
 // checks and conversions (pixels -> normalised photogrammetric coordinates, x right, y up), the
 // eight-point estimator of the generic RANSAC engine (ransac_engine.hpp), and the conversions between
 // the photogrammetric angles and OpenCV's R, t (the one boundary: F = diag(1, -1, -1)).
@@ -15,12 +15,12 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "array_io.hpp"
-#include "eight_point_core.hpp"
 #include "opencv2/resection/relative_orientation.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 #include "ransac.hpp"
 #include "ransac_engine.hpp"
+#include "relative_orientation_core.hpp"
 
 namespace cv {
 namespace resection {
@@ -350,7 +350,7 @@ int runRelativeOrientation(const Pair& pair, const RelativeOrientationParams& pa
     return static_cast<int>(solutions.size());
 }
 
-// ---- the eight-point estimator of the RANSAC engine ----------------------------------------------
+// ---- the eight-point estimator of the RANSAC engine ---------------------------------------------
 
 struct RelativeModel
 {
@@ -433,8 +433,9 @@ public:
         const core::RelativePose before = m.pose;
         const int iterations = options_.refine ? std::min(options_.maxIterations, kLocalIterations)
                                                : options_.maxIterations;
-        core::refinePose(pair_.x1.data(), pair_.x2.data(), inliers.data(),
-                         static_cast<int>(inliers.size()), options_.residual, iterations, m.pose);
+        core::refineRelativeOrientation(pair_.x1.data(), pair_.x2.data(), inliers.data(),
+                                        static_cast<int>(inliers.size()), options_.residual,
+                                        iterations, m.pose);
         m.A = core::coplanarityMatrix(m.pose);
         return m.pose.Q != before.Q || m.pose.b != before.b;
     }

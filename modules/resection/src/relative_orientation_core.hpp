@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The Hattori-Seki relative orientation kernels (Hattori & Seki 1993, section 3): the linear
-// eight-point coplanarity step, the eigenvector candidates under the y-parallax threshold, the
-// decomposition into the photogrammetric angles (eq. 13), the rigorous refinement and the
-// cheirality/canonicalisation. Pure Eigen, no cv:: glue, no exceptions.
+// The Hattori-Seki relative orientation kernels (Hattori & Seki 1993, section 3), one source per
+// stage: relative_orientation_linear.cpp (eqs. 3, 6-12), _decomposition.cpp (eqs. 13-23),
+// _span_search.cpp (rank-deficient systems), _refinement.cpp (residuals, 3.(7)), _selection.cpp
+// (cheirality, base sign) and _pipeline.cpp (the whole method, the RANSAC minimal solver); the cv::
+// glue is relative_orientation.cpp. Pure Eigen, no exceptions.
 //
 // Conventions (one place; the public header repeats them for the cv:: API):
 //  - Image points are normalised photogrammetric coordinates (x, y) = (x_img / c, y_img / c):
@@ -16,8 +17,8 @@
 //    (eq. 5 corrected). The parameter vector a = (p1 p2 p3 q1 q2 q3 r1 r2 r3) holds A row-wise.
 //  - RelativePose: Q = m^T n (right camera -> left camera), b = m^T e1 (unit base direction in the
 //    left camera frame); A = -[b]x Q.
-#ifndef OPENCV_RESECTION_EIGHT_POINT_CORE_HPP
-#define OPENCV_RESECTION_EIGHT_POINT_CORE_HPP
+#ifndef OPENCV_RESECTION_RELATIVE_ORIENTATION_CORE_HPP
+#define OPENCV_RESECTION_RELATIVE_ORIENTATION_CORE_HPP
 
 #include <Eigen/Core>
 
@@ -57,7 +58,7 @@ void modelRotations(const RelativePose& pose, Eigen::Matrix3d& m, Eigen::Matrix3
  *  omega2, kappa2 in (-pi, pi]; they reproduce modelRotations() through eq. 13. */
 RelativeAngles anglesFromPose(const RelativePose& pose);
 
-// ---- linear step (eqs. 3, 6-9) -----------------------------------------------------------------
+// ---- linear step (eqs. 3, 6-9) ------------------------------------------------------------------
 
 struct LinearOptions
 {
@@ -65,11 +66,17 @@ struct LinearOptions
     bool svd = true;      //!< SVD of X (default); false: eig(X^T X), the paper's eq. 9 literally
 };
 
-//! The nine eigenvectors of X^T X (eq. 9), in the caller's ray space, best (smallest) first.
+/** The nine candidate vectors of eq. 9 in the caller's ray space, best (smallest) first: the
+ *  eigenvectors of X^T X, or with Hartley normalisation those of the normalised system mapped back
+ *  to the caller's rays (then not eigenvectors of X^T X, and lambda not its eigenvalues: see
+ *  eigenvaluesOfNormalMatrix()). */
 struct LinearSolution
 {
-    CoplanarityVector a[9];  //!< eigenvectors mapped back to the rays u = (x, y, -1), ||a||^2 = 2
-    double lambda[9];        //!< ||X a||^2 / 2 (eq. 9 with a^T a = 2), ascending
+    CoplanarityVector a[9];  //!< the vectors in the rays u = (x, y, -1), ||a||^2 = 2
+    /** Their Rayleigh quotients ||X a||^2 / a^T a = ||X a||^2 / 2, ascending: half the sum of the
+     *  squared coplanarity residuals (eq. 3) of each vector, the quantity eq. 12 bounds; the
+     *  eigenvalues of X^T X without Hartley normalisation. */
+    double lambda[9];
 };
 
 /** Linear step on the correspondences idx[0..count) (all 0..count-1 when idx is null); count >= 8.
@@ -87,17 +94,26 @@ bool solveLinear(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int
 int solveLinearMinimal(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx,
                        bool hartley, double threshold, CoplanarityVector& a);
 
-//! Th of eq. 12 for normalised coordinates (c = 1): 0.5 * yParallaxThreshold^2 * count.
+/** The nine eigenvalues of X^T X (eq. 9) in the caller's rays u = (x, y, -1), ascending, over
+ *  idx[0..count) (all when idx is null), count >= 8: the squared singular values of X (the SVD of
+ *  solveLinear() without normalisation). @return false for non-finite input. */
+bool eigenvaluesOfNormalMatrix(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx,
+                               int count, double out[9]);
+
+/** Th of eq. 12 for normalised coordinates (c = 1): 0.5 * yParallaxThreshold^2 * count, the bound
+ *  of the Rayleigh quotient ||X a||^2 / a^T a of a candidate vector a (LinearSolution::lambda)
+ *  whose coplanarity residuals are at the y-parallax yParallaxThreshold. */
 inline double eigenvalueThreshold(double yParallaxThreshold, int count)
 {
     return 0.5 * yParallaxThreshold * yParallaxThreshold * count;
 }
 
-/** Eigenvalues (of at most `cap`, smallest first) within eq. 12 at the y-parallax `yParallax`
- *  (normalised units), or below 1e-20 of the largest (rounding level for exact data). */
+/** Candidate vectors (of at most `cap`, smallest first) whose lambda lies within eq. 12 at the
+ *  y-parallax `yParallax` (normalised units), or below 1e-20 of the largest (rounding level for
+ *  exact data). */
 int nearNullCount(const LinearSolution& lin, double yParallax, int count, int cap);
 
-// ---- decomposition into angles (section 3.(3)-(6)) ---------------------------------------------
+// ---- decomposition into angles (section 3.(3)-(6)) ----------------------------------------------
 
 //! Most angle sets decomposeCoplanarity() can return: 2 phi1 x 4 kappa1 x 4 phi2.
 constexpr int kMaxDecompositions = 32;
@@ -122,7 +138,7 @@ int decomposeCoplanaritySvd(const Eigen::Matrix3d& A, RelativePose* out);
 int essentialInSubspace(const Eigen::Matrix3d* basis, int d, double accept, Eigen::Matrix3d* out,
                         int capacity);
 
-// ---- residuals and rigorous refinement (3.(7)) -------------------------------------------------
+// ---- residuals and rigorous refinement (3.(7)) --------------------------------------------------
 
 enum class Residual
 {
@@ -159,9 +175,9 @@ double yParallaxRms(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const 
  *  increment Q <- Q exp([w]x), two of the base direction in its tangent plane) minimising the sum of
  *  squared residuals over idx[0..count). Needs count >= 5. @return the final cost; pose updated
  *  only when it decreased. `iterations` (optional) receives the iterations run. */
-double refinePose(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx, int count,
-                  const ResidualSpec& spec, int maxIterations, RelativePose& pose,
-                  int* iterations = nullptr);
+double refineRelativeOrientation(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2,
+                                 const int* idx, int count, const ResidualSpec& spec,
+                                 int maxIterations, RelativePose& pose, int* iterations = nullptr);
 
 // ---- cheirality, canonicalisation, base sign (3.(7) and its fix) --------------------------------
 

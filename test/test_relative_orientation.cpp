@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <opencv2/calib3d.hpp>
@@ -1451,6 +1452,64 @@ TEST(RelativeRansac, DeterministicWithASeedAndConsistentOutputs)
                                             sp.K(), cv::noArray(), Rf, tf, of));
     EXPECT_EQ(Rf.type(), CV_32F);
     EXPECT_EQ(tf.rows, 3);
+}
+
+// ---- what the report says: the eigenvalues of X^T X ---------------------------------------------
+
+// The eigenvalues of X^T X (eq. 9) of the rays (x, y, -c), ascending, computed here on the raw X
+// (no normalisation, no SVD): one row u1 (x) u2 per correspondence (eq. 3).
+std::vector<double> normalMatrixEigenvalues(const StereoPair& sp)
+{
+    Eigen::Matrix<double, 9, 9> XtX = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int i = 0; i < sp.size(); ++i)
+    {
+        const Eigen::Vector3d u1(sp.x1[i].x(), sp.x1[i].y(), -sp.c());
+        const Eigen::Vector3d u2(sp.x2[i].x(), sp.x2[i].y(), -sp.c());
+        Eigen::Matrix<double, 9, 1> row;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                row[3 * a + b] = u1[a] * u2[b];
+        XtX += row * row.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> es(XtX);
+    const Eigen::Matrix<double, 9, 1> ev = es.eigenvalues();
+    return std::vector<double>(ev.data(), ev.data() + 9);
+}
+
+TEST(RelativeReport, EigenvaluesAreThoseOfXtXWithAndWithoutHartley)
+{
+    // RelativeOrientationReport::eigenvalues are the eigenvalues of X^T X in image units^4, also
+    // with Hartley normalisation (whose candidate vectors, mapped back, are not eigenvectors of
+    // X^T X: their Rayleigh quotients differ from the eigenvalues by up to a factor 8 here).
+    // Tolerance: both sides are backward stable, so each eigenvalue is within a few eps times
+    // lambda_max of the exact one (the library's SVD of X is better still); 1e-12 lambda_max is
+    // 4500 eps, and the 1e-9 relative part covers the rest. The Rayleigh quotients miss by far
+    // more.
+    for (Scene scene : {Scene::Volume, Scene::Flat, Scene::Planar})
+        for (double noise : {0.0, 0.5})
+            for (int points : {12, 50})
+            {
+                PairOptions o;
+                o.scene = scene;
+                o.points = points;
+                o.noisePx = noise;
+                const StereoPair sp = makePair(o, kSeed + 120, 0);
+                const std::vector<double> truth = normalMatrixEigenvalues(sp);
+                for (bool hartley : {true, false})
+                {
+                    rs::RelativeOrientationParams p;
+                    p.hartleyNormalization = hartley;
+                    std::vector<rs::RelativeOrientation> sols;
+                    rs::RelativeOrientationReport report;
+                    rs::relativeOrientationPhotogrammetric(sp.mm1(), sp.mm2(), sp.c(), sols, p,
+                                                           report);
+                    ASSERT_EQ(report.eigenvalues.size(), 9u);
+                    for (int k = 0; k < 9; ++k)
+                        EXPECT_NEAR(report.eigenvalues[k], truth[k],
+                                    1e-9 * truth[k] + 1e-12 * truth[8])
+                            << "k = " << k << ", Hartley " << hartley << ", " << sp.describe();
+                }
+            }
 }
 
 }  // namespace

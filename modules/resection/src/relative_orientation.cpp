@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// cv:: entry points of the Hattori-Seki relative orientation (relative_orientation_*.cpp): argument
-// checks and conversions (pixels -> normalised photogrammetric coordinates, x right, y up), the
-// eight-point estimator of the generic RANSAC engine (ransac_engine.hpp), and the conversions between
-// the photogrammetric angles and OpenCV's R, t (the one boundary: F = diag(1, -1, -1)).
+// cv:: entry points of the Hattori-Seki relative orientation (kernels in
+// relative_orientation_core.hpp, RANSAC in relative_orientation_ransac.cpp): argument checks and
+// conversions (pixels -> normalised photogrammetric coordinates, x right, y up), the report of the
+// closed-form stage, and the conversions between the photogrammetric angles and OpenCV's R, t (the
+// one boundary: F = diag(1, -1, -1)).
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -18,9 +17,8 @@
 #include "opencv2/resection/relative_orientation.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
-#include "ransac.hpp"
-#include "ransac_engine.hpp"
 #include "relative_orientation_core.hpp"
+#include "relative_orientation_glue.hpp"
 
 namespace cv {
 namespace resection {
@@ -58,27 +56,16 @@ RelativeOrientation::RelativeOrientation()
 
 RelativeOrientationReport::RelativeOrientationReport() : threshold(0) {}
 
+using relative::Pair;
+
 namespace {
 
 // The paper's Th_Dy = 2 mm at c = 45 mm (section 3.(1)), as a fraction of the principal distance.
 constexpr double kDefaultThresholdRatio = 2.0 / 45.0;
 // Upper bound of RelativeOrientationParams::maxIterations (Levenberg-Marquardt iterations).
 constexpr int kMaxRefinementIterations = 1000;
-// A pure rotation explains every pair of rays to this RMS angle (radians): no base to determine.
-constexpr double kZeroBaseAngle = 1e-7;
-// Levenberg-Marquardt iterations of a local optimisation in the RANSAC loop.
-constexpr int kLocalIterations = 2;
 
 const Eigen::Matrix3d kFlip = Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> cv
-
-// The correspondences in normalised photogrammetric coordinates (x/c, y/c; y up) and the units.
-struct Pair
-{
-    std::vector<Eigen::Vector2d> x1, x2;
-    double scale = 1.0;  //!< image units per normalised unit (mean focal length, or c)
-    double sx1 = 1, sy1 = 1, sx2 = 1, sy2 = 1;  //!< per-axis scales of the Sampson residual
-    int count() const { return static_cast<int>(x1.size()); }
-};
 
 void checkIdentical(const std::vector<Eigen::Vector2d>& x, const char* name)
 {
@@ -99,6 +86,36 @@ void readCounts(const std::vector<double>& a, const std::vector<double>& b, cons
         CV_Error(Error::StsBadSize,
                  format("%s: at least 8 correspondences are needed, %d were given", fn, n1));
 }
+
+Matx33d toMatx(const Eigen::Matrix3d& e)
+{
+    Matx33d m;
+    eigen2cv(e, m);
+    return m;
+}
+
+// The angles (eq. 13 decomposition), model rotations m, n and base direction of a pose, without
+// statistics.
+RelativeOrientation geometryOf(const core::RelativePose& pose)
+{
+    RelativeOrientation ro;
+    const core::RelativeAngles a = core::anglesFromPose(pose);
+    ro.phi1 = a[0];
+    ro.kappa1 = a[1];
+    ro.omega2 = a[2];
+    ro.phi2 = a[3];
+    ro.kappa2 = a[4];
+    Eigen::Matrix3d m, n;
+    core::modelRotations(pose, m, n);
+    ro.m = toMatx(m);
+    ro.n = toMatx(n);
+    ro.baseDirection = Vec3d(pose.b.x(), pose.b.y(), pose.b.z());
+    return ro;
+}
+
+}  // namespace
+
+namespace relative {
 
 Pair readPixels(InputArray points1, InputArray points2, InputArray cameraMatrix1,
                 InputArray distCoeffs1, InputArray cameraMatrix2, InputArray distCoeffs2,
@@ -132,29 +149,6 @@ Pair readPixels(InputArray points1, InputArray points2, InputArray cameraMatrix1
     p.scale = 0.25 * (p.sx1 + p.sy1 + p.sx2 + p.sy2);
     checkIdentical(p.x1, "points1");
     checkIdentical(p.x2, "points2");
-    return p;
-}
-
-Pair readImageCoordinates(InputArray xy1, InputArray xy2, double c, const char* fn)
-{
-    detail::checkFocal(c, format("%s: principalDistance", fn).c_str());
-    std::vector<double> a = detail::readPointList(xy1, 2, "imageCoordinates1");
-    std::vector<double> b = detail::readPointList(xy2, 2, "imageCoordinates2");
-    readCounts(a, b, "imageCoordinates1", "imageCoordinates2", fn);
-    const int n = static_cast<int>(a.size() / 2);
-    detail::normaliseImageCoordinates(a.data(), n, c, "imageCoordinates1", "principalDistance");
-    detail::normaliseImageCoordinates(b.data(), n, c, "imageCoordinates2", "principalDistance");
-    Pair p;
-    p.x1.resize(n);
-    p.x2.resize(n);
-    for (int i = 0; i < n; ++i)
-    {
-        p.x1[i] = Eigen::Vector2d(a[2 * i], a[2 * i + 1]);
-        p.x2[i] = Eigen::Vector2d(b[2 * i], b[2 * i + 1]);
-    }
-    p.scale = p.sx1 = p.sy1 = p.sx2 = p.sy2 = c;
-    checkIdentical(p.x1, "imageCoordinates1");
-    checkIdentical(p.x2, "imageCoordinates2");
     return p;
 }
 
@@ -226,42 +220,6 @@ void checkThreshold(const RelativeOrientationParams& p, const Pair& pair, const 
                         fn, p.yParallaxThreshold, pair.scale));
 }
 
-void checkZeroBase(const Pair& pair, const char* fn)
-{
-    if (core::rotationOnlyRms(pair.x1.data(), pair.x2.data(), nullptr, pair.count()) <
-        kZeroBaseAngle)
-        CV_Error(Error::StsBadArg,
-                 format("%s: zero base: the two images are related by a pure rotation (no "
-                        "parallax), the base direction is undetermined",
-                        fn));
-}
-
-Matx33d toMatx(const Eigen::Matrix3d& e)
-{
-    Matx33d m;
-    eigen2cv(e, m);
-    return m;
-}
-
-// The angles (eq. 13 decomposition), model rotations m, n and base direction of a pose, without
-// statistics.
-RelativeOrientation geometryOf(const core::RelativePose& pose)
-{
-    RelativeOrientation ro;
-    const core::RelativeAngles a = core::anglesFromPose(pose);
-    ro.phi1 = a[0];
-    ro.kappa1 = a[1];
-    ro.omega2 = a[2];
-    ro.phi2 = a[3];
-    ro.kappa2 = a[4];
-    Eigen::Matrix3d m, n;
-    core::modelRotations(pose, m, n);
-    ro.m = toMatx(m);
-    ro.n = toMatx(n);
-    ro.baseDirection = Vec3d(pose.b.x(), pose.b.y(), pose.b.z());
-    return ro;
-}
-
 // The photogrammetric result of a pose; statistics over idx[0..count) (all when idx is null).
 RelativeOrientation orientationOf(const core::RelativePose& pose, const Pair& pair, const int* idx,
                                   int count, const core::ResidualSpec& spec)
@@ -275,9 +233,6 @@ RelativeOrientation orientationOf(const core::RelativePose& pose, const Pair& pa
     return ro;
 }
 
-// Eigenvalue (eq. 9) of the eigenvector a solution or approximation came from; for those of the
-// span search (-1) or given (-2), the Rayleigh quotient of their own coplanarity vector.
-// Normalised units.
 double eigenvalueOf(const core::LinearSolution& lin, int eigenIndex, const Pair& pair,
                     const int* idx, int count, const core::RelativePose& pose)
 {
@@ -286,199 +241,10 @@ double eigenvalueOf(const core::LinearSolution& lin, int eigenIndex, const Pair&
                : core::rayleighQuotient(pair.x1.data(), pair.x2.data(), idx, count, pose);
 }
 
-// rankDeficiency: eigenvalues within eq. 12 at twice the solution's own y-parallax, minus one.
 int rankDeficiencyOf(const core::LinearSolution& lin, double yParallaxNormalised, int count)
 {
     return std::max(0, core::nearNullCount(lin, 2.0 * yParallaxNormalised, count, 9) - 1);
 }
-
-int runRelativeOrientation(const Pair& pair, const RelativeOrientationParams& params,
-                           std::vector<RelativeOrientation>& solutions,
-                           RelativeOrientationReport* report, const char* fn)
-{
-    checkParams(params, fn);
-    checkImageScale(pair, fn);
-    checkThreshold(params, pair, fn);
-    checkZeroBase(pair, fn);
-    const core::PipelineOptions options = pipelineOptions(params, pair);
-    const int count = pair.count();
-    core::PipelineResult result;
-    solutions.clear();
-    if (!core::solveRelativeOrientation(pair.x1.data(), pair.x2.data(), count, options, result))
-        CV_Error(Error::StsBadArg, format("%s: the linear step failed (degenerate points)", fn));
-    const double s4 = std::pow(pair.scale, 4);
-    for (const core::Solution& s : result.solutions)
-    {
-        RelativeOrientation ro = orientationOf(s.pose, pair, nullptr, count, options.residual);
-        ro.candidates = result.candidates;
-        ro.eigenvectorIndex = s.eigenIndex;
-        ro.eigenvalue =
-            eigenvalueOf(result.linear, s.eigenIndex, pair, nullptr, count, s.pose) * s4;
-        ro.rankDeficiency = rankDeficiencyOf(result.linear, ro.yParallaxRms / pair.scale, count);
-        ro.approximation.assign(s.approximation.data(), s.approximation.data() + 5);
-        solutions.push_back(ro);
-    }
-    if (report)
-    {
-        *report = RelativeOrientationReport();
-        report->eigenvalues.assign(result.linear.lambda, result.linear.lambda + 9);
-        for (double& v : report->eigenvalues)
-            v *= s4;
-        report->threshold = result.threshold * s4;
-        for (const core::Approximation& a : result.approximations)
-        {
-            const core::RelativePose pose = core::poseFromAngles(a.angles);
-            RelativeOrientation ro = orientationOf(pose, pair, nullptr, count, options.residual);
-            // The approximation as decomposed (not canonicalised), with its own rotations.
-            ro.phi1 = a.angles[0];
-            ro.kappa1 = a.angles[1];
-            ro.omega2 = a.angles[2];
-            ro.phi2 = a.angles[3];
-            ro.kappa2 = a.angles[4];
-            ro.m = toMatx(core::leftRotation(a.angles[0], a.angles[1]));
-            ro.n = toMatx(core::rightRotation(a.angles[2], a.angles[3], a.angles[4]));
-            ro.baseDirection = Vec3d(ro.m(0, 0), ro.m(0, 1), ro.m(0, 2));
-            ro.candidates = result.candidates;
-            ro.eigenvectorIndex = a.eigenIndex;
-            ro.eigenvalue =
-                eigenvalueOf(result.linear, a.eigenIndex, pair, nullptr, count, pose) * s4;
-            ro.approximation.assign(a.angles.data(), a.angles.data() + 5);
-            report->approximations.push_back(ro);
-            report->approximationSolution.push_back(a.solution);
-        }
-    }
-    return static_cast<int>(solutions.size());
-}
-
-// ---- the eight-point estimator of the RANSAC engine ---------------------------------------------
-
-struct RelativeModel
-{
-    core::RelativePose pose;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-};
-
-class RelativeEstimator
-{
-public:
-    using Model = RelativeModel;
-    static constexpr int kMaxModels = 8;
-
-    RelativeEstimator(const Pair& pair, const core::PipelineOptions& options)
-        : pair_(pair),
-          options_(options),
-          bandShare_(2.0 * std::sqrt(2.0) *
-                     (diagonalOverArea(pair.x1, pair.sx1, pair.sy1) +
-                      diagonalOverArea(pair.x2, pair.sx2, pair.sy2)))
-    {
-    }
-
-    int sampleSize() const { return 8; }
-    int pointCount() const { return pair_.count(); }
-
-    // Repeated points in either image, or the eight points of one image on a line (the rows
-    // x2 (x) x1 then span at most 6 dimensions), make the eight-point system rank-deficient.
-    bool degenerate(const int* s) const
-    {
-        for (int i = 0; i < 8; ++i)
-            for (int j = i + 1; j < 8; ++j)
-                if ((pair_.x1[s[i]] - pair_.x1[s[j]]).squaredNorm() <= 1e-24 ||
-                    (pair_.x2[s[i]] - pair_.x2[s[j]]).squaredNorm() <= 1e-24)
-                    return true;
-        return collinear(pair_.x1, s) || collinear(pair_.x2, s);
-    }
-
-    int solveMinimal(const int* s, Model* out) const
-    {
-        core::RelativePose poses[kMaxModels];
-        const int n =
-            core::solveSample(pair_.x1.data(), pair_.x2.data(), s, 8, options_, poses, kMaxModels);
-        for (int k = 0; k < n; ++k)
-        {
-            out[k].pose = poses[k];
-            out[k].A = core::coplanarityMatrix(poses[k]);
-        }
-        return n;
-    }
-
-    bool acceptModel(const Model&, const int*, double) const { return true; }
-
-    /* The least support that chance does not explain (core::chanceSupport): a wrong model catches
-     * a point with probability p0 <= 2 sqrt(2) t (d1 / A1 + d2 / A2), d and A the diagonal and area
-     * of each image's pixel bounding box. Sampson's r = |e| / sqrt(|l1|^2 + |l2|^2) (l1, l2 the
-     * epipolar lines, d_k = |e| / |l_k| the distances to them) obeys 1 / r^2 = 1 / d1^2 + 1 / d2^2,
-     * so r <= t needs d1 <= sqrt(2) t or d2 <= sqrt(2) t: the point lies in a band of half-width
-     * sqrt(2) t about an epipolar line, whose share of a box is at most 2 sqrt(2) t d / A (a chord
-     * is at most the diagonal). The y-parallax is the distance to the epipolar line in the
-     * base-aligned image, within the same band for the moderate rotations of a stereo pair. */
-    int minimumSupport(double threshold, double models) const
-    {
-        const double p0 = std::min(1.0, threshold * bandShare_);
-        return core::chanceSupport(pointCount(), sampleSize(), p0, models, sampleSize());
-    }
-
-    double squaredResidual(const Model& m, int i) const
-    {
-        const double r = core::residual(pair_.x1[i], pair_.x2[i], m.pose, m.A, options_.residual);
-        return r * r;
-    }
-
-    /* The local optimisation and the engine's final refinement: a few Levenberg-Marquardt
-     * iterations (kLocalIterations) on the inliers suffice to rank a model and regather its
-     * inliers; the rigorous refinement to convergence follows on the consensus set (3.(7), the
-     * RANSAC model as an approximation). Without that refinement (params.refine false), all of
-     * params.maxIterations. */
-    bool refine(const std::vector<int>& inliers, Model& m) const
-    {
-        const core::RelativePose before = m.pose;
-        const int iterations = options_.refine ? std::min(options_.maxIterations, kLocalIterations)
-                                               : options_.maxIterations;
-        core::refineRelativeOrientation(pair_.x1.data(), pair_.x2.data(), inliers.data(),
-                                        static_cast<int>(inliers.size()), options_.residual,
-                                        iterations, m.pose);
-        m.A = core::coplanarityMatrix(m.pose);
-        return m.pose.Q != before.Q || m.pose.b != before.b;
-    }
-
-private:
-    // The eight points x[s[k]] on a line: the smaller eigenvalue of their scatter matrix is at most
-    // 1e-12 of the larger (det <= 1e-12 trace^2: a spread across the line of 1e-6 of its length;
-    // det carries a rounding error of ~1e-16 trace^2, so a tighter test would miss exact lines).
-    static bool collinear(const std::vector<Eigen::Vector2d>& x, const int* s)
-    {
-        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-        for (int k = 0; k < 8; ++k)
-            mean += x[s[k]];
-        mean /= 8.0;
-        double sxx = 0.0, syy = 0.0, sxy = 0.0;
-        for (int k = 0; k < 8; ++k)
-        {
-            const Eigen::Vector2d d = x[s[k]] - mean;
-            sxx += d.x() * d.x();
-            syy += d.y() * d.y();
-            sxy += d.x() * d.y();
-        }
-        const double trace = sxx + syy;
-        return sxx * syy - sxy * sxy <= 1e-12 * trace * trace;
-    }
-
-    // d / A of the pixel bounding box of normalised points (pixels (sx x, sy y)); inf when flat.
-    static double diagonalOverArea(const std::vector<Eigen::Vector2d>& x, double sx, double sy)
-    {
-        Eigen::Vector2d lo = x[0], hi = x[0];
-        for (const Eigen::Vector2d& p : x)
-        {
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
-        }
-        const double w = sx * (hi.x() - lo.x()), h = sy * (hi.y() - lo.y());
-        return w * h > 0.0 ? std::hypot(w, h) / (w * h) : std::numeric_limits<double>::infinity();
-    }
-
-    const Pair& pair_;
-    core::PipelineOptions options_;
-    double bandShare_;  // p0 per unit threshold
-};
 
 void writeRt(const core::RelativePose& pose, OutputArray R, OutputArray t)
 {
@@ -489,6 +255,132 @@ void writeRt(const core::RelativePose& pose, OutputArray R, OutputArray t)
     detail::writeVector(t, Vec3d(tcv.x(), tcv.y(), tcv.z()), "t");
 }
 
+}  // namespace relative
+
+namespace {
+
+Pair readImageCoordinates(InputArray xy1, InputArray xy2, double c, const char* fn)
+{
+    detail::checkFocal(c, format("%s: principalDistance", fn).c_str());
+    std::vector<double> a = detail::readPointList(xy1, 2, "imageCoordinates1");
+    std::vector<double> b = detail::readPointList(xy2, 2, "imageCoordinates2");
+    readCounts(a, b, "imageCoordinates1", "imageCoordinates2", fn);
+    const int n = static_cast<int>(a.size() / 2);
+    detail::normaliseImageCoordinates(a.data(), n, c, "imageCoordinates1", "principalDistance");
+    detail::normaliseImageCoordinates(b.data(), n, c, "imageCoordinates2", "principalDistance");
+    Pair p;
+    p.x1.resize(n);
+    p.x2.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+        p.x1[i] = Eigen::Vector2d(a[2 * i], a[2 * i + 1]);
+        p.x2[i] = Eigen::Vector2d(b[2 * i], b[2 * i + 1]);
+    }
+    p.scale = p.sx1 = p.sy1 = p.sx2 = p.sy2 = c;
+    checkIdentical(p.x1, "imageCoordinates1");
+    checkIdentical(p.x2, "imageCoordinates2");
+    return p;
+}
+
+void checkZeroBase(const Pair& pair, const char* fn)
+{
+    if (core::rotationOnlyRms(pair.x1.data(), pair.x2.data(), nullptr, pair.count()) <
+        relative::kZeroBaseAngle)
+        CV_Error(Error::StsBadArg,
+                 format("%s: zero base: the two images are related by a pure rotation (no "
+                        "parallax), the base direction is undetermined",
+                        fn));
+}
+
+// A returned solution: the photogrammetric result and the linear step's statistics.
+RelativeOrientation solutionOrientation(const core::Solution& s, const core::PipelineResult& result,
+                                        const Pair& pair, const core::ResidualSpec& spec)
+{
+    const int count = pair.count();
+    RelativeOrientation ro = relative::orientationOf(s.pose, pair, nullptr, count, spec);
+    ro.candidates = result.candidates;
+    ro.eigenvectorIndex = s.eigenIndex;
+    ro.eigenvalue =
+        relative::eigenvalueOf(result.linear, s.eigenIndex, pair, nullptr, count, s.pose) *
+        std::pow(pair.scale, 4);
+    ro.rankDeficiency =
+        relative::rankDeficiencyOf(result.linear, ro.yParallaxRms / pair.scale, count);
+    ro.approximation.assign(s.approximation.data(), s.approximation.data() + 5);
+    return ro;
+}
+
+// An approximation as decomposed (not canonicalised), with its own rotations and statistics.
+RelativeOrientation approximationOrientation(const core::Approximation& a,
+                                             const core::PipelineResult& result, const Pair& pair,
+                                             const core::ResidualSpec& spec)
+{
+    const int count = pair.count();
+    const core::RelativePose pose = core::poseFromAngles(a.angles);
+    RelativeOrientation ro = relative::orientationOf(pose, pair, nullptr, count, spec);
+    ro.phi1 = a.angles[0];
+    ro.kappa1 = a.angles[1];
+    ro.omega2 = a.angles[2];
+    ro.phi2 = a.angles[3];
+    ro.kappa2 = a.angles[4];
+    ro.m = toMatx(core::leftRotation(a.angles[0], a.angles[1]));
+    ro.n = toMatx(core::rightRotation(a.angles[2], a.angles[3], a.angles[4]));
+    ro.baseDirection = Vec3d(ro.m(0, 0), ro.m(0, 1), ro.m(0, 2));
+    ro.candidates = result.candidates;
+    ro.eigenvectorIndex = a.eigenIndex;
+    ro.eigenvalue =
+        relative::eigenvalueOf(result.linear, a.eigenIndex, pair, nullptr, count, pose) *
+        std::pow(pair.scale, 4);
+    ro.approximation.assign(a.angles.data(), a.angles.data() + 5);
+    return ro;
+}
+
+/* The report of the closed-form stage, image units^4 (rays (x, y, -c)): the eigenvalues of X^T X
+(with Hartley normalisation the candidate vectors are not its eigenvectors, and their Rayleigh
+quotients, which eq. 12 compares with Th, are reported per approximation as `eigenvalue`), Th and
+every approximation. */
+RelativeOrientationReport reportOf(const core::PipelineResult& result, const Pair& pair,
+                                   const core::PipelineOptions& options, const char* fn)
+{
+    RelativeOrientationReport report;
+    report.eigenvalues.assign(result.linear.lambda, result.linear.lambda + 9);
+    if (options.linear.hartley &&
+        !core::eigenvaluesOfNormalMatrix(pair.x1.data(), pair.x2.data(), nullptr, pair.count(),
+                                         report.eigenvalues.data()))
+        CV_Error(Error::StsBadArg, format("%s: the linear step failed (degenerate points)", fn));
+    const double s4 = std::pow(pair.scale, 4);
+    for (double& v : report.eigenvalues)
+        v *= s4;
+    report.threshold = result.threshold * s4;
+    for (const core::Approximation& a : result.approximations)
+    {
+        report.approximations.push_back(
+            approximationOrientation(a, result, pair, options.residual));
+        report.approximationSolution.push_back(a.solution);
+    }
+    return report;
+}
+
+int runRelativeOrientation(const Pair& pair, const RelativeOrientationParams& params,
+                           std::vector<RelativeOrientation>& solutions,
+                           RelativeOrientationReport* report, const char* fn)
+{
+    relative::checkParams(params, fn);
+    relative::checkImageScale(pair, fn);
+    relative::checkThreshold(params, pair, fn);
+    checkZeroBase(pair, fn);
+    const core::PipelineOptions options = relative::pipelineOptions(params, pair);
+    core::PipelineResult result;
+    solutions.clear();
+    if (!core::solveRelativeOrientation(pair.x1.data(), pair.x2.data(), pair.count(), options,
+                                        result))
+        CV_Error(Error::StsBadArg, format("%s: the linear step failed (degenerate points)", fn));
+    for (const core::Solution& s : result.solutions)
+        solutions.push_back(solutionOrientation(s, result, pair, options.residual));
+    if (report)
+        *report = reportOf(result, pair, options, fn);
+    return static_cast<int>(solutions.size());
+}
+
 }  // namespace
 
 int relativeOrientation(InputArray points1, InputArray points2, InputArray cameraMatrix1,
@@ -497,8 +389,8 @@ int relativeOrientation(InputArray points1, InputArray points2, InputArray camer
                         const RelativeOrientationParams& params, RelativeOrientationReport& report)
 {
     CV_INSTRUMENT_REGION();
-    const Pair pair = readPixels(points1, points2, cameraMatrix1, distCoeffs1, cameraMatrix2,
-                                 distCoeffs2, "relativeOrientation");
+    const Pair pair = relative::readPixels(points1, points2, cameraMatrix1, distCoeffs1,
+                                           cameraMatrix2, distCoeffs2, "relativeOrientation");
     return runRelativeOrientation(pair, params, solutions, &report, "relativeOrientation");
 }
 
@@ -508,8 +400,8 @@ int relativeOrientation(InputArray points1, InputArray points2, InputArray camer
                         const RelativeOrientationParams& params)
 {
     CV_INSTRUMENT_REGION();
-    const Pair pair = readPixels(points1, points2, cameraMatrix1, distCoeffs1, cameraMatrix2,
-                                 distCoeffs2, "relativeOrientation");
+    const Pair pair = relative::readPixels(points1, points2, cameraMatrix1, distCoeffs1,
+                                           cameraMatrix2, distCoeffs2, "relativeOrientation");
     return runRelativeOrientation(pair, params, solutions, nullptr, "relativeOrientation");
 }
 
@@ -526,118 +418,6 @@ int relativeOrientationPhotogrammetric(InputArray imageCoordinates1, InputArray 
     return runRelativeOrientation(pair, params, solutions, &report, fn);
 }
 
-bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray cameraMatrix1,
-                             InputArray distCoeffs1, InputArray cameraMatrix2,
-                             InputArray distCoeffs2, OutputArray R, OutputArray t,
-                             RelativeOrientation& orientation, OutputArray inliers,
-                             const RansacParams& params, const RelativeOrientationParams& roParams,
-                             RansacReport& report)
-{
-    CV_INSTRUMENT_REGION();
-    const char* fn = "findRelativeOrientation";
-    core::RansacOptions opt = detail::ransacOptions(params, fn);
-    checkParams(roParams, fn);
-    // The rigorous refinement of 3.(7) runs on the consensus set after the loop (below), from the
-    // RANSAC model: the engine's own final refinement would only repeat it.
-    if (roParams.refine)
-        opt.refine = false;
-    detail::checkFloatOutput(R, "R");
-    detail::checkFloatOutput(t, "t");
-    detail::checkIndexOutput(inliers, "inliers");
-    report = RansacReport();
-    orientation = RelativeOrientation();
-    const Pair pair =
-        readPixels(points1, points2, cameraMatrix1, distCoeffs1, cameraMatrix2, distCoeffs2, fn);
-    checkImageScale(pair, fn);
-    checkThreshold(roParams, pair, fn);
-    core::PipelineOptions options = pipelineOptions(roParams, pair);
-    // The candidates of a sample: eigenvalues within eq. 12 at twice the inlier threshold,
-    // unless the caller set the y-parallax threshold.
-    if (!(roParams.yParallaxThreshold > 0.0))
-        options.yParallaxThreshold = 2.0 * params.threshold / pair.scale;
-    const RelativeEstimator estimator(pair, options);
-
-    RelativeModel model;
-    std::vector<int> idx;
-    core::RansacStats stats;
-    bool ok = core::ransac(estimator, opt, model, idx, stats);
-    const int support = estimator.minimumSupport(opt.threshold, stats.modelsScored);
-    detail::reportLoopStatistics(stats, support, report);
-    // The method of section 3 on the consensus set, with the RANSAC model as one more
-    // approximation: the rank-deficient (planar) case and the choice among equally good solutions
-    // are handled there; then the inliers of the chosen pose that lie in front of both cameras.
-    Pair consensus;
-    core::PipelineResult result;
-    int eigenIndex = -2;  // the RANSAC model itself, unless the method finds a better solution
-    if (ok)
-    {
-        for (int i : idx)
-        {
-            consensus.x1.push_back(pair.x1[i]);
-            consensus.x2.push_back(pair.x2[i]);
-        }
-        if (core::solveRelativeOrientation(consensus.x1.data(), consensus.x2.data(),
-                                           consensus.count(), pipelineOptions(roParams, pair),
-                                           result, &model.pose, 1) &&
-            !result.solutions.empty())
-        {
-            model.pose = result.solutions[0].pose;
-            eigenIndex = result.solutions[0].eigenIndex;
-        }
-        model.A = core::coplanarityMatrix(model.pose);
-        std::vector<int> kept;
-        kept.reserve(pair.x1.size());
-        const double t2 = params.threshold * params.threshold;
-        for (int i = 0; i < pair.count(); ++i)
-            if (estimator.squaredResidual(model, i) <= t2 &&
-                core::pointsInFront(pair.x1.data(), pair.x2.data(), &i, 1, model.pose) == 1)
-                kept.push_back(i);
-        const bool zeroBase = core::rotationOnlyRms(pair.x1.data(), pair.x2.data(), kept.data(),
-                                                    static_cast<int>(kept.size())) < kZeroBaseAngle;
-        if (zeroBase)
-            report.stopReason = RANSAC_STOP_ZERO_BASE;
-        ok = static_cast<int>(kept.size()) >= support && !zeroBase;
-        idx.swap(kept);
-    }
-    if (!ok)
-    {
-        // Empty outputs; fixed-size ones (Matx33d, Vec3d), which cannot be emptied, stay as they were.
-        detail::clearOutput(R);
-        detail::clearOutput(t);
-        detail::clearOutput(inliers);
-        return false;
-    }
-    const int count = static_cast<int>(idx.size());
-    orientation = orientationOf(model.pose, pair, idx.data(), count, options.residual);
-    // The linear step's statistics are those of the consensus set (before the cheirality filter).
-    orientation.candidates = result.candidates;
-    orientation.eigenvectorIndex = eigenIndex;
-    orientation.eigenvalue =
-        eigenvalueOf(result.linear, eigenIndex, consensus, nullptr, consensus.count(), model.pose) *
-        std::pow(pair.scale, 4);
-    orientation.rankDeficiency =
-        rankDeficiencyOf(result.linear, orientation.yParallaxRms / pair.scale, consensus.count());
-    report.inlierCount = count;
-    report.rmsError = orientation.rmsError;
-    report.success = true;
-
-    writeRt(model.pose, R, t);
-    detail::writeIndices(inliers, idx);
-    return true;
-}
-
-bool findRelativeOrientation(InputArray points1, InputArray points2, InputArray cameraMatrix1,
-                             InputArray distCoeffs1, InputArray cameraMatrix2,
-                             InputArray distCoeffs2, OutputArray R, OutputArray t,
-                             RelativeOrientation& orientation, OutputArray inliers,
-                             const RansacParams& params, const RelativeOrientationParams& roParams)
-{
-    RansacReport report;
-    return findRelativeOrientation(points1, points2, cameraMatrix1, distCoeffs1, cameraMatrix2,
-                                   distCoeffs2, R, t, orientation, inliers, params, roParams,
-                                   report);
-}
-
 void relativeOrientationToRt(const RelativeOrientation& o, OutputArray R, OutputArray t)
 {
     const double a[5] = {o.phi1, o.kappa1, o.omega2, o.phi2, o.kappa2};
@@ -651,7 +431,7 @@ void relativeOrientationToRt(const RelativeOrientation& o, OutputArray R, Output
     detail::checkFloatOutput(t, "t");
     const Eigen::Matrix3d m = core::leftRotation(o.phi1, o.kappa1);
     const Eigen::Matrix3d n = core::rightRotation(o.omega2, o.phi2, o.kappa2);
-    writeRt(core::poseFromRotations(m, n), R, t);
+    relative::writeRt(core::poseFromRotations(m, n), R, t);
 }
 
 RelativeOrientation relativeOrientationFromRt(InputArray R, InputArray t)

@@ -51,8 +51,10 @@ struct CV_EXPORTS_W_SIMPLE RelativeOrientationParams
 {
     CV_WRAP RelativeOrientationParams();
 
-    /** y-parallax threshold Th_Dy of eq. 11, image units: the eigenvectors of X^T X with an
-    eigenvalue below Th = 0.5 Th_Dy^2 n c^2 (eq. 12) are candidates. <= 0 (default): the paper's
+    /** y-parallax threshold Th_Dy of eq. 11, image units: the candidate vectors a of eq. 9 (the
+    eigenvectors of X^T X; with hartleyNormalization those of the normalised system, mapped back)
+    whose Rayleigh quotient ||X a||^2 / a^T a is below Th = 0.5 Th_Dy^2 n c^2 (eq. 12: the bound for
+    coplanarity residuals at the y-parallax Th_Dy) are decomposed. <= 0 (default): the paper's
     2 mm at c = 45 mm, i.e. 0.0444 c; for the samples of findRelativeOrientation twice the RANSAC
     threshold (the consensus set then uses the default). */
     CV_PROP_RW double yParallaxThreshold;
@@ -101,20 +103,26 @@ struct CV_EXPORTS_W_SIMPLE RelativeOrientation
     CV_PROP_RW double yParallaxRms;
     //! RMS of the residual that was minimised (RelativeOrientationParams::residual), image units.
     CV_PROP_RW double rmsError;
-    /** Number of eigenvectors of X^T X under the threshold Th of eq. 12 that were decomposed (the
-    smallest one always counts); findRelativeOrientation: on the consensus set. */
+    /** Number of candidate vectors (eq. 9) whose Rayleigh quotient lies under the threshold Th of
+    eq. 12, which were decomposed (the smallest one always counts); findRelativeOrientation: on the
+    consensus set. */
     CV_PROP_RW int candidates;
-    /** Rank (0 = smallest eigenvalue) of the first eigenvector whose approximation converged here;
+    /** Rank (0 = smallest) of the first candidate vector whose approximation converged here;
     -1: from the essential matrices of the span of the near-null eigenvectors (a rank-deficient,
     e.g. planar, system); -2 (findRelativeOrientation): the RANSAC model itself. */
     CV_PROP_RW int eigenvectorIndex;
-    /** Its eigenvalue lambda of eq. 9, in image units^4 (rays (x, y, -c), a^T a = 2); for
-    eigenvectorIndex < 0 the Rayleigh quotient a^T X^T X a / a^T a of the solution's own a. */
+    /** The Rayleigh quotient lambda = a^T X^T X a / a^T a of the candidate vector a it came from
+    (eq. 9, image units^4: rays (x, y, -c), a^T a = 2), the value eq. 12 compared with the
+    threshold; for eigenvectorIndex < 0 that of the solution's own coplanarity vector. It is the
+    eigenvalue of X^T X of that rank when hartleyNormalization is off; with it, the candidate
+    vectors are not eigenvectors of X^T X and the value differs from
+    RelativeOrientationReport::eigenvalues. */
     CV_PROP_RW double eigenvalue;
-    /** Eigenvalues of X^T X not above 0.5 n (2 yParallaxRms)^2 (eq. 12 at twice the y-parallax of this
-    solution), minus one: 0 for a well-posed eight-point system; >= 1 when it is rank-deficient at
-    the noise level of the data (planar or near-planar scene): then the answer may be ambiguous and
-    the other solutions returned deserve a look. */
+    /** Candidate vectors whose Rayleigh quotient (see eigenvalue) is not above
+    0.5 n (2 yParallaxRms)^2 c^2 (eq. 12 at twice the y-parallax of this solution), minus one: 0
+    for a well-posed eight-point system; >= 1 when it is rank-deficient at the noise level of the
+    data (planar or near-planar scene): then the answer may be ambiguous and the other solutions
+    returned deserve a look. */
     CV_PROP_RW int rankDeficiency;
     //! Correspondences (of those used) in front of both cameras.
     CV_PROP_RW int pointsInFront;
@@ -128,7 +136,10 @@ struct CV_EXPORTS_W_SIMPLE RelativeOrientationReport
 {
     CV_WRAP RelativeOrientationReport();
 
-    //! All nine eigenvalues lambda of X^T X (eq. 9), ascending, image units^4 (rays (x, y, -c)).
+    /** All nine eigenvalues of X^T X (eq. 9), ascending, image units^4 (rays (x, y, -c)), with or
+    without hartleyNormalization. Eq. 12 compares the threshold with the Rayleigh quotients of the
+    candidate vectors (RelativeOrientation::eigenvalue of the approximations), which equal these
+    only when hartleyNormalization is off. */
     CV_PROP_RW std::vector<double> eigenvalues;
     //! The threshold Th of eq. 12, image units^4.
     CV_PROP_RW double threshold;
@@ -143,10 +154,11 @@ struct CV_EXPORTS_W_SIMPLE RelativeOrientationReport
 
 /** @brief Hattori-Seki relative orientation of a pair from N >= 8 correspondences (no outliers).
 
-The linear coplanarity step (eqs. 3, 6-9) solved by the SVD of X, every eigenvector of X^T X whose
-eigenvalue is below the threshold of eq. 12 decomposed into the five angles (eqs. 15-23, all angle
-sets that pass the paper's conditions), each refined by nonlinear least squares on five parameters,
-then the pose of most points in front of both cameras kept and canonicalised (B = +1, m33 >= 0).
+The linear coplanarity step (eqs. 3, 6-9) solved by the SVD of X, every candidate vector whose
+Rayleigh quotient is below the threshold of eq. 12 decomposed into the five angles (eqs. 15-23, all
+angle sets that pass the paper's conditions), each refined by nonlinear least squares on five
+parameters, then the pose of most points in front of both cameras kept and canonicalised (B = +1,
+m33 >= 0).
 
 @param points1 N pixels of image 1: Nx2 1-channel, 1xN/Nx1 2-channel, std::vector<Point2f/2d>;
 CV_32F or CV_64F.
@@ -223,8 +235,8 @@ cv::findEssentialMat + cv::recoverPose.
 Each sample of 8 correspondences is solved by the linear step, its candidate eigenvectors
 decomposed by eqs. 15-23 and the pose of most sample points in front kept; models are scored by
 the residual of RelativeOrientationParams::residual (Sampson by default) in pixels. A sample
-contributes at most 32 candidate poses, taken in the order of their eigenvalues (smallest first;
-the rest, from eigenvectors far above the threshold of eq. 12, are not tried), and at most 8
+contributes at most 32 candidate poses, taken in the order of their Rayleigh quotients (smallest
+first; the rest, from eigenvectors far above the threshold of eq. 12, are not tried), and at most 8
 models after the cheirality test.
 
 @param points1 N >= 8 pixels of image 1 (layouts as for relativeOrientation).

@@ -1512,4 +1512,71 @@ TEST(RelativeReport, EigenvaluesAreThoseOfXtXWithAndWithoutHartley)
             }
 }
 
+// ---- scale-free: the unit of the object coordinates ---------------------------------------------
+
+// The pair of `sp` with its object coordinates and base in another unit (times `unit`): the same
+// rays, the image coordinates projected again (the noise and outliers of sp added back).
+StereoPair inObjectUnit(const StereoPair& sp, double unit)
+{
+    StereoPair out = sp;
+    const Eigen::Vector3d base = unit * Eigen::Vector3d::UnitX();
+    for (int i = 0; i < sp.size(); ++i)
+    {
+        const Eigen::Vector3d P = unit * sp.model[i];
+        Eigen::Vector2d p1, p2;
+        const bool inFront = stereo::detail::project(sp.m.transpose() * P, sp.c(), p1) &&
+                             stereo::detail::project(sp.n.transpose() * (P - base), sp.c(), p2);
+        EXPECT_TRUE(inFront);
+        out.model[i] = P;
+        out.x1[i] = p1 + (sp.x1[i] - sp.x1True[i]);
+        out.x2[i] = p2 + (sp.x2[i] - sp.x2True[i]);
+    }
+    return out;
+}
+
+TEST(RelativeOrientation, ObjectUnitsFromMillimetresToMegametresGiveTheSameAnswer)
+{
+    // Object coordinates and base in units from 1e-3 to 1e6 of the generated ones, image
+    // coordinates as they are: the same success and the same angles (to 1e-9 rad, rounding of the
+    // projection and of the refinement) for relativeOrientation and findRelativeOrientation.
+    PairOptions o;
+    o.points = 60;
+    o.noisePx = 0.5;
+    const StereoPair spClean = makePair(o, kSeed + 130, 2);
+    o.outlierFraction = 0.3;
+    const StereoPair sp = makePair(o, kSeed + 130, 2);
+    std::vector<double> reference, referenceRansac;
+    bool referenceFound = false;
+    for (double unit : {1.0, 1e-3, 1e-1, 1e3, 1e6})
+    {
+        const StereoPair scaled = inObjectUnit(spClean, unit);
+        const std::vector<rs::RelativeOrientation> sols = ours(scaled);
+        ASSERT_FALSE(sols.empty()) << unit;
+        const std::vector<double> angles = {sols[0].phi1, sols[0].kappa1, sols[0].omega2,
+                                            sols[0].phi2, sols[0].kappa2};
+        const StereoPair scaledOutliers = inObjectUnit(sp, unit);
+        cv::Mat R, t;
+        rs::RelativeOrientation ro;
+        rs::RansacParams params;
+        params.seed = 5;
+        const bool found = rs::findRelativeOrientation(
+            scaledOutliers.pixels1(), scaledOutliers.pixels2(), sp.K(), cv::noArray(), sp.K(),
+            cv::noArray(), R, t, ro, cv::noArray(), params);
+        const std::vector<double> anglesRansac = {ro.phi1, ro.kappa1, ro.omega2, ro.phi2,
+                                                  ro.kappa2};
+        if (unit == 1.0)
+        {
+            reference = angles;
+            referenceRansac = anglesRansac;
+            referenceFound = found;
+            EXPECT_TRUE(found);
+            EXPECT_TRUE(errorsOf(sp, poseOf(sols[0])).success());
+            continue;
+        }
+        EXPECT_EQ(found, referenceFound) << unit;
+        EXPECT_LT(maxAngleDifference(sols[0], reference), 1e-9) << unit;
+        EXPECT_LT(maxAngleDifference(ro, referenceRansac), 1e-9) << unit;
+    }
+}
+
 }  // namespace

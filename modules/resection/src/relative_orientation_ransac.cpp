@@ -57,8 +57,8 @@ public:
     {
         for (int i = 0; i < 8; ++i)
             for (int j = i + 1; j < 8; ++j)
-                if ((pair_.x1[s[i]] - pair_.x1[s[j]]).squaredNorm() <= 1e-24 ||
-                    (pair_.x2[s[i]] - pair_.x2[s[j]]).squaredNorm() <= 1e-24)
+                if (sameRay(pair_.x1[s[i]], pair_.x1[s[j]]) ||
+                    sameRay(pair_.x2[s[i]], pair_.x2[s[j]]))
                     return true;
         return collinear(pair_.x1, s) || collinear(pair_.x2, s);
     }
@@ -116,6 +116,12 @@ public:
     }
 
 private:
+    // The rays (x, y, -1) of two points equal to 1e-12 of their length: a repeated point.
+    static bool sameRay(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+    {
+        return (a - b).squaredNorm() <= 1e-24 * (1.0 + std::max(a.squaredNorm(), b.squaredNorm()));
+    }
+
     // The eight points x[s[k]] on a line: the smaller eigenvalue of their scatter matrix is at most
     // 1e-12 of the larger (det <= 1e-12 trace^2: a spread across the line of 1e-6 of its length;
     // det carries a rounding error of ~1e-16 trace^2, so a tighter test would miss exact lines).

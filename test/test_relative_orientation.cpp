@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Hattori-Seki relative orientation (opencv2/resection/relative_orientation.hpp, src/eight_point_core.*):
+// Hattori-Seki relative orientation (opencv2/resection/relative_orientation.hpp and the kernels of
+// src/relative_orientation_core.hpp):
 // conversions, the kernels, the shared examples (test/data/examples_ro_p4p.json), noise-free and
 // noisy synthetic pairs of test/common/stereo_pairs.hpp against cv::findEssentialMat (5-point) +
 // cv::recoverPose, planar scenes, the hole of the paper's selection rule, candidates other than
@@ -23,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <opencv2/calib3d.hpp>
@@ -43,9 +45,9 @@
 #include <string>
 #include <vector>
 
-#include "eight_point_core.hpp"
 #include "json_data.hpp"
 #include "opencv2/resection/relative_orientation.hpp"
+#include "relative_orientation_core.hpp"
 #include "stereo_pairs.hpp"
 
 namespace {
@@ -1458,6 +1460,131 @@ TEST(RelativeRansac, DeterministicWithASeedAndConsistentOutputs)
                                             sp.K(), cv::noArray(), Rf, tf, of));
     EXPECT_EQ(Rf.type(), CV_32F);
     EXPECT_EQ(tf.rows, 3);
+}
+
+// ---- what the report says: the eigenvalues of X^T X ---------------------------------------------
+
+// The eigenvalues of X^T X (eq. 9) of the rays (x, y, -c), ascending, computed here on the raw X
+// (no normalisation, no SVD): one row u1 (x) u2 per correspondence (eq. 3).
+std::vector<double> normalMatrixEigenvalues(const StereoPair& sp)
+{
+    Eigen::Matrix<double, 9, 9> XtX = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int i = 0; i < sp.size(); ++i)
+    {
+        const Eigen::Vector3d u1(sp.x1[i].x(), sp.x1[i].y(), -sp.c());
+        const Eigen::Vector3d u2(sp.x2[i].x(), sp.x2[i].y(), -sp.c());
+        Eigen::Matrix<double, 9, 1> row;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b)
+                row[3 * a + b] = u1[a] * u2[b];
+        XtX += row * row.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> es(XtX);
+    const Eigen::Matrix<double, 9, 1> ev = es.eigenvalues();
+    return std::vector<double>(ev.data(), ev.data() + 9);
+}
+
+TEST(RelativeReport, EigenvaluesAreThoseOfXtXWithAndWithoutHartley)
+{
+    // RelativeOrientationReport::eigenvalues are the eigenvalues of X^T X in image units^4, also
+    // with Hartley normalisation (whose candidate vectors, mapped back, are not eigenvectors of
+    // X^T X: their Rayleigh quotients differ from the eigenvalues by up to a factor 8 here).
+    // Tolerance: both sides are backward stable, so each eigenvalue is within a few eps times
+    // lambda_max of the exact one (the library's SVD of X is better still); 1e-12 lambda_max is
+    // 4500 eps, and the 1e-9 relative part covers the rest. The Rayleigh quotients miss by far
+    // more.
+    for (Scene scene : {Scene::Volume, Scene::Flat, Scene::Planar})
+        for (double noise : {0.0, 0.5})
+            for (int points : {12, 50})
+            {
+                PairOptions o;
+                o.scene = scene;
+                o.points = points;
+                o.noisePx = noise;
+                const StereoPair sp = makePair(o, kSeed + 120, 0);
+                const std::vector<double> truth = normalMatrixEigenvalues(sp);
+                for (bool hartley : {true, false})
+                {
+                    rs::RelativeOrientationParams p;
+                    p.hartleyNormalization = hartley;
+                    std::vector<rs::RelativeOrientation> sols;
+                    rs::RelativeOrientationReport report;
+                    rs::relativeOrientationPhotogrammetric(sp.mm1(), sp.mm2(), sp.c(), sols, p,
+                                                           report);
+                    ASSERT_EQ(report.eigenvalues.size(), 9u);
+                    for (int k = 0; k < 9; ++k)
+                        EXPECT_NEAR(report.eigenvalues[k], truth[k],
+                                    1e-9 * truth[k] + 1e-12 * truth[8])
+                            << "k = " << k << ", Hartley " << hartley << ", " << sp.describe();
+                }
+            }
+}
+
+// ---- scale-free: the unit of the object coordinates ---------------------------------------------
+
+// The pair of `sp` with its object coordinates and base in another unit (times `unit`): the same
+// rays, the image coordinates projected again (the noise and outliers of sp added back).
+StereoPair inObjectUnit(const StereoPair& sp, double unit)
+{
+    StereoPair out = sp;
+    const Eigen::Vector3d base = unit * Eigen::Vector3d::UnitX();
+    for (int i = 0; i < sp.size(); ++i)
+    {
+        const Eigen::Vector3d P = unit * sp.model[i];
+        Eigen::Vector2d p1, p2;
+        const bool inFront = stereo::detail::project(sp.m.transpose() * P, sp.c(), p1) &&
+                             stereo::detail::project(sp.n.transpose() * (P - base), sp.c(), p2);
+        EXPECT_TRUE(inFront);
+        out.model[i] = P;
+        out.x1[i] = p1 + (sp.x1[i] - sp.x1True[i]);
+        out.x2[i] = p2 + (sp.x2[i] - sp.x2True[i]);
+    }
+    return out;
+}
+
+TEST(RelativeOrientation, ObjectUnitsFromMillimetresToMegametresGiveTheSameAnswer)
+{
+    // Object coordinates and base in units from 1e-3 to 1e6 of the generated ones, image
+    // coordinates as they are: the same success and the same angles (to 1e-9 rad, rounding of the
+    // projection and of the refinement) for relativeOrientation and findRelativeOrientation.
+    PairOptions o;
+    o.points = 60;
+    o.noisePx = 0.5;
+    const StereoPair spClean = makePair(o, kSeed + 130, 2);
+    o.outlierFraction = 0.3;
+    const StereoPair sp = makePair(o, kSeed + 130, 2);
+    std::vector<double> reference, referenceRansac;
+    bool referenceFound = false;
+    for (double unit : {1.0, 1e-3, 1e-1, 1e3, 1e6})
+    {
+        const StereoPair scaled = inObjectUnit(spClean, unit);
+        const std::vector<rs::RelativeOrientation> sols = ours(scaled);
+        ASSERT_FALSE(sols.empty()) << unit;
+        const std::vector<double> angles = {sols[0].phi1, sols[0].kappa1, sols[0].omega2,
+                                            sols[0].phi2, sols[0].kappa2};
+        const StereoPair scaledOutliers = inObjectUnit(sp, unit);
+        cv::Mat R, t;
+        rs::RelativeOrientation ro;
+        rs::RansacParams params;
+        params.seed = 5;
+        const bool found = rs::findRelativeOrientation(
+            scaledOutliers.pixels1(), scaledOutliers.pixels2(), sp.K(), cv::noArray(), sp.K(),
+            cv::noArray(), R, t, ro, cv::noArray(), params);
+        const std::vector<double> anglesRansac = {ro.phi1, ro.kappa1, ro.omega2, ro.phi2,
+                                                  ro.kappa2};
+        if (unit == 1.0)
+        {
+            reference = angles;
+            referenceRansac = anglesRansac;
+            referenceFound = found;
+            EXPECT_TRUE(found);
+            EXPECT_TRUE(errorsOf(sp, poseOf(sols[0])).success());
+            continue;
+        }
+        EXPECT_EQ(found, referenceFound) << unit;
+        EXPECT_LT(maxAngleDifference(sols[0], reference), 1e-9) << unit;
+        EXPECT_LT(maxAngleDifference(ro, referenceRansac), 1e-9) << unit;
+    }
 }
 
 }  // namespace

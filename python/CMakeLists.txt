@@ -30,8 +30,12 @@ add_custom_command(
     VERBATIM)
 
 pybind11_add_module(resection_python MODULE NO_EXTRAS  # no LTO: it only slows the link
-                    src/module.cpp src/module_block.cpp src/module_bundle.cpp src/call.hpp
-                    src/convert.cpp src/convert.hpp
+                    src/module.cpp src/dispatch.cpp src/module_p3p.cpp src/module_pnp_ransac.cpp
+                    src/module_relative_orientation.cpp src/module_absolute_orientation.cpp
+                    src/module_angles.cpp src/module_twin_p4p.cpp src/module_block.cpp
+                    src/module_bundle.cpp src/convert.cpp src/convert_mat.cpp
+                    src/api.hpp src/bindings.hpp src/call.hpp src/convert.hpp src/dispatch.hpp
+                    src/structs.hpp
                     "${_py_gen}/api_generated.inc"
                     $<TARGET_OBJECTS:opencv_resection_objects>)
 set_target_properties(resection_python PROPERTIES

@@ -2,7 +2,7 @@
 // Copyright 2026 The resection authors.
 // Shared by the binding files of the extension: one overload call (cv2's argument binding and
 // conversions, outputs by name), the GIL-free C++ call, the conversions of wrapped struct vectors,
-// and the tables of per-function implementations (module.cpp checks them against the headers).
+// and the table of per-function implementations (module.cpp checks it against the headers).
 #ifndef RESECTION_PYTHON_CALL_HPP
 #define RESECTION_PYTHON_CALL_HPP
 
@@ -274,12 +274,6 @@ using Impl = std::function<void(Call&)>;
 
 //! Python function name -> one implementation per overload, in the headers' order.
 using ImplMap = std::map<std::string, std::vector<Impl>>;
-
-//! The functions of absolute_orientation.hpp, angles.hpp, block.hpp and block_io.hpp (module_block.cpp).
-void addBlockStageImpls(ImplMap& f);
-
-//! The functions of bundle.hpp (module_bundle.cpp).
-void addBundleImpls(ImplMap& f);
 
 }  // namespace resection_py
 

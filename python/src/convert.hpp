@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
 // Python <-> OpenCV conversions with the rules of OpenCV 4.6's own bindings (cv2), so that the
-// standalone `resection` module accepts and returns exactly what `cv2.resection` does.
+// standalone `resection` module accepts and returns exactly what `cv2.resection` does: arrays in
+// convert_mat.cpp, scalars, strings and vectors in convert.cpp.
 // Reference: opencv-4.6.0/modules/python/src2/cv2_convert.{hpp,cpp}, cv2_numpy.hpp (behaviour
 // only; this is an independent implementation on pybind11's numpy API).
 #ifndef RESECTION_PYTHON_CONVERT_HPP
@@ -82,6 +83,8 @@ struct OutMats
 };
 OutMats toOutMats(py::handle o, const char* name, bool umatMode, std::vector<py::object>& keep);
 
+//! `format` with its one %s replaced by the argument name (a message of at most 511 characters).
+std::string argMessage(const char* format, const char* name);
 // cv2's messages for sequence arguments (pyopencv_to_generic_vec).
 std::string seqMsg(const char* name);
 std::string itemMsg(const char* name, size_t index);

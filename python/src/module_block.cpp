@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// The functions of the block stage (absolute_orientation.hpp, angles.hpp, block.hpp, block_io.hpp), bound as
-// module.cpp binds the others: each overload converts its arguments in C++ declaration order (as
-// cv2 does), calls the C++ function without the GIL and stores its outputs by name; the order of
-// the returned tuple and the Python argument order come from the generated tables.
+// The bindings of block.hpp and block_io.hpp: BlockCamera, BlockOptions, BlockImage, BlockReport;
+// orientBlock; the block and result files and the COLMAP model. Each overload converts its
+// arguments in C++ declaration order (as cv2 does), calls the C++ function without the GIL and
+// stores its outputs by name; the tuple order and the Python argument order are generated.
 #include <opencv2/core.hpp>
 #include <opencv2/resection.hpp>
 
 #include <vector>
 
+#include "bindings.hpp"
 #include "call.hpp"
 #include "convert.hpp"
+#include "structs.hpp"
 
 namespace rs = cv::resection;
 
@@ -18,103 +20,63 @@ namespace resection_py {
 
 namespace {
 
-const char* const kRansacParams = "cv::resection::RansacParams";
 const char* const kBlockOptions = "cv::resection::BlockOptions";
 const char* const kBlockReport = "cv::resection::BlockReport";
 
-// The similarity outputs R, t, scale of absolute_orientation.hpp.
-void setSimilarity(Call& c, bool ok, const cv::Matx33d& R, const cv::Vec3d& t, double scale)
+void bindStructs(py::module_& m)
 {
-    c.set("retval", py::bool_(ok));
-    c.set("R", matxToPy(R));
-    c.set("t", vecToTuple(t));
-    c.set("scale", py::float_(scale));
-}
+    bindStruct<rs::BlockCamera>(m, "BlockCamera")
+        .size("imageSize", &rs::BlockCamera::imageSize)
+        .vec("pixelSize", &rs::BlockCamera::pixelSize)
+        .dbl("principalDistance", &rs::BlockCamera::principalDistance)
+        .point("principalPoint", &rs::BlockCamera::principalPoint)
+        .finish();
 
-void addAbsolute(ImplMap& f)
-{
-    f["estimateSimilarity3D"] = {[](Call& c) {
-        cv::Mat model = c.in("modelPoints"), object = c.in("objectPoints"),
-                weights = c.in("weights");
-        int method = c.i32("scaleMethod", rs::SIMILARITY_SCALE_LEAST_SQUARES);
-        cv::Matx33d R;
-        cv::Vec3d t;
-        double scale = 0;
-        bool r = callCv(
-            [&] { return rs::estimateSimilarity3D(model, object, R, t, scale, weights, method); });
-        setSimilarity(c, r, R, t, scale);
-    }};
-    // the report overload, CV_EXPORTS_AS(estimateSimilarity3DWithReport) in the header
-    f["estimateSimilarity3DWithReport"] = {[](Call& c) {
-        cv::Mat model = c.in("modelPoints"), object = c.in("objectPoints"),
-                weights = c.in("weights");
-        int method = c.i32("scaleMethod");
-        cv::Matx33d R;
-        cv::Vec3d t;
-        double scale = 0;
-        rs::SimilarityReport report;
-        bool r = callCv([&] {
-            return rs::estimateSimilarity3D(model, object, R, t, scale, weights, method, report);
-        });
-        setSimilarity(c, r, R, t, scale);
-        c.set("report", py::cast(report));
-    }};
-    auto ransac = [](Call& c, bool withReports) {
-        cv::Mat model = c.in("modelPoints"), object = c.in("objectPoints");
-        OutMat inliers = c.out("inliers");
-        auto params = c.obj<rs::RansacParams>("params", kRansacParams);
-        int method = c.i32("scaleMethod", rs::SIMILARITY_SCALE_LEAST_SQUARES);
-        cv::Matx33d R;
-        cv::Vec3d t;
-        double scale = 0;
-        rs::SimilarityReport report;
-        rs::RansacReport ransacReport;
-        bool r = callCv([&] {
-            if (withReports)
-                return rs::estimateSimilarity3DRansac(model, object, R, t, scale, inliers.mat,
-                                                      params, method, report, ransacReport);
-            return rs::estimateSimilarity3DRansac(model, object, R, t, scale, inliers.mat, params,
-                                                  method);
-        });
-        setSimilarity(c, r, R, t, scale);
-        RS_SET_OUT(c, inliers);
-        if (withReports)
-        {
-            c.set("report", py::cast(report));
-            c.set("ransacReport", py::cast(ransacReport));
-        }
-    };
-    f["estimateSimilarity3DRansac"] = {[ransac](Call& c) { ransac(c, false); },
-                                       [ransac](Call& c) { ransac(c, true); }};
-}
+    bindStruct<rs::BlockOptions>(m, "BlockOptions")
+        .vec("referencePair", &rs::BlockOptions::referencePair)
+        .veci("order", &rs::BlockOptions::order)
+        .i32("routes", &rs::BlockOptions::routes)
+        .i32("minCommonPoints", &rs::BlockOptions::minCommonPoints)
+        .i32("minModelPoints", &rs::BlockOptions::minModelPoints)
+        .i32("ransacIterations", &rs::BlockOptions::ransacIterations)
+        .dbl("maxConvergenceDeg", &rs::BlockOptions::maxConvergenceDeg)
+        .dbl("minIntersectionAngleDeg", &rs::BlockOptions::minIntersectionAngleDeg)
+        .dbl("inlierThreshold", &rs::BlockOptions::inlierThreshold)
+        .i64("seed", &rs::BlockOptions::seed)
+        .i32("refinementRounds", &rs::BlockOptions::refinementRounds)
+        .i32("angleOrder", &rs::BlockOptions::angleOrder)
+        .boolean("verbose", &rs::BlockOptions::verbose)
+        .finish();
 
-void addAngles(ImplMap& f)
-{
-    auto toAngles = [](Call& c, bool opencv) {
-        cv::Mat M = c.in(opencv ? "R" : "M");
-        int order = c.i32("order", rs::ANGLE_ORDER_ADAPTIVE);
-        cv::Vec3d angles;
-        int r = callCv([&] {
-            return opencv ? rs::rotationToAnglesCv(M, angles, order)
-                          : rs::rotationToAngles(M, angles, order);
-        });
-        c.set("retval", py::int_(r));
-        c.set("angles", vecToTuple(angles));
-    };
-    auto toRotation = [](Call& c, bool opencv) {
-        cv::Matx31d a = toMatx(c.arg("angles"), "angles", cv::Matx31d());
-        cv::Vec3d angles(a.val);
-        int order = c.i32("order");
-        cv::Matx33d R = callCv([&] {
-            return opencv ? rs::anglesToRotationCv(angles, order)
-                          : rs::anglesToRotation(angles, order);
-        });
-        c.set("retval", matxToPy(R));
-    };
-    f["rotationToAngles"] = {[toAngles](Call& c) { toAngles(c, false); }};
-    f["rotationToAnglesCv"] = {[toAngles](Call& c) { toAngles(c, true); }};
-    f["anglesToRotation"] = {[toRotation](Call& c) { toRotation(c, false); }};
-    f["anglesToRotationCv"] = {[toRotation](Call& c) { toRotation(c, true); }};
+    bindStruct<rs::BlockImage>(m, "BlockImage")
+        .boolean("oriented", &rs::BlockImage::oriented)
+        .matx("R", &rs::BlockImage::R)
+        .vec("centre", &rs::BlockImage::centre)
+        .vec("angles", &rs::BlockImage::angles)
+        .i32("angleOrder", &rs::BlockImage::angleOrder)
+        .i32("route", &rs::BlockImage::route)
+        .i32("partner", &rs::BlockImage::partner)
+        .dbl("rmsError", &rs::BlockImage::rmsError)
+        .i32("observations", &rs::BlockImage::observations)
+        .i32("inliers", &rs::BlockImage::inliers)
+        .str("reason", &rs::BlockImage::reason)
+        .finish();
+
+    bindStruct<rs::BlockReport>(m, "BlockReport")
+        .i32("datum", &rs::BlockReport::datum)
+        .vec("referencePair", &rs::BlockReport::referencePair)
+        .veci("order", &rs::BlockReport::order)
+        .vecd("connectionRms", &rs::BlockReport::connectionRms)
+        .dbl("imageRms", &rs::BlockReport::imageRms)
+        .dbl("inlierThreshold", &rs::BlockReport::inlierThreshold)
+        .dbl("controlScale", &rs::BlockReport::controlScale)
+        .dbl("controlRms", &rs::BlockReport::controlRms)
+        .i32("controlPoints", &rs::BlockReport::controlPoints)
+        .boolean("controlReflection", &rs::BlockReport::controlReflection)
+        .veci("unoriented", &rs::BlockReport::unoriented)
+        .veci("unplacedPoints", &rs::BlockReport::unplacedPoints)
+        .dbl("seconds", &rs::BlockReport::seconds)
+        .finish();
 }
 
 void addBlock(ImplMap& f)
@@ -207,10 +169,9 @@ void addBlockIo(ImplMap& f)
 
 }  // namespace
 
-void addBlockStageImpls(ImplMap& f)
+void registerBlock(py::module_& m, ImplMap& f)
 {
-    addAbsolute(f);
-    addAngles(f);
+    bindStructs(m);
     addBlock(f);
     addBlockIo(f);
 }

@@ -40,22 +40,6 @@ enum BlockShape
     B_HUGE = 15
 };
 
-struct BlockCase
-{
-    int images = 0, points = 0, shape = 0, noise = 0;
-    std::vector<cv::Vec3d> X;
-    std::vector<cv::Matx33d> R;  // truth, world -> camera
-    std::vector<cv::Vec3d> C;
-    std::vector<std::vector<double>> rows;  // (image, id, x, y)
-    std::vector<r::BlockCamera> cameras;
-    r::BlockOptions options;
-    InputArg obs, control;
-    std::vector<double> seen;  // observations as the callee sees them, 4 per row (-1 rows: bad)
-    int seenRows = -1;
-    double idBase = 0, idStep = 1;  // the id of point p is idBase + idStep * p
-    bool clean = true;  // noise-free, no edits, valid options, CV_64F: the truth is checked
-};
-
 //! The scene: points, ring of cameras, projected rows; notes the choices.
 void buildScene(Tape& t, Call& c, BlockCase& b, Rng& rng, cv::Matx33d& K, cv::Size& size)
 {
@@ -576,9 +560,8 @@ cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll)
     return cv::Matx33d(x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2]);
 }
 
-void fuzzOrientBlock(Tape& t, Call& c)
+void pickBlock(Tape& t, Call& c, BlockCase& b)
 {
-    BlockCase b;
     Rng rng(t.u32());
     cv::Matx33d K;
     cv::Size size;
@@ -590,6 +573,12 @@ void fuzzOrientBlock(Tape& t, Call& c)
     classifyRows(c, b);
     pickOptions(t, c, b);
     pickControl(t, c, b, rng);
+}
+
+void fuzzOrientBlock(Tape& t, Call& c)
+{
+    BlockCase b;
+    pickBlock(t, c, b);
     OutputArg ids(t, c, "pointIds", b.points, 1, true), pts(t, c, "points", b.points, 3);
     OutputArg rays(t, c, "rays", b.points, 1, true);
     std::vector<r::BlockImage> images(1);

@@ -22,41 +22,6 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr unsigned kBundleThrows =
     kBadInputs | BAD_PARAM | BAD_ENUM | BAD_COUNT | BAD_MISMATCH | BAD_CAMERA;
 
-//! An interior orientation: a consumer camera in mm or a camera in pixels; one field hostile.
-r::InteriorOrientation pickInterior(Tape& t, Call& c, const char* name)
-{
-    r::InteriorOrientation io;
-    io.imageSize = cv::Size(1000, 800);
-    const bool mm = t.pick(2) == 1;
-    io.pixelSize = mm ? cv::Vec2d(0.005, 0.005) : cv::Vec2d(0, 0);
-    io.c = mm ? 5.0 : 1000.0;
-    const double s = 0.5 * std::hypot(1000.0, 800.0) * (mm ? 0.005 : 1.0), eps = 0.02;
-    io.x0 = 0.01 * s, io.y0 = -0.02 * s;
-    io.K1 = eps / (s * s), io.K2 = -0.3 * eps / std::pow(s, 4), io.P1 = 1e-3 / s;
-    const int field = t.choose(20, 10);
-    static const char* const names[20] = {
-        "",     "",         "",           "",       "",         "",         "",
-        "",     "",         "",           "c=0",    "c=NaN",    "c=-1",     "c=1e300",
-        "px<0", "size 0x0", "K1=1e10/s2", "B1=0.7", "x0=1e300", "px=1e-300"};
-    c.note(std::string(name) + "{" + (mm ? "mm" : "px") + (field >= 10 ? " " : "") + names[field] +
-           "}");
-    switch (field)
-    {
-    case 10: io.c = 0, c.bad(BAD_PARAM, "c = 0"); break;
-    case 11: io.c = kNaN, c.bad(BAD_NONFINITE, "c NaN"); break;
-    case 12: io.c = -1, c.bad(BAD_PARAM, "c < 0"); break;
-    case 13: io.c = 1e300, c.bad(BAD_PARAM, "c = 1e300"); break;
-    case 14: io.pixelSize = cv::Vec2d(-0.005, 0.005), c.bad(BAD_PARAM, "pixelSize < 0"); break;
-    case 15: io.imageSize = cv::Size(0, 0), c.bad(BAD_PARAM, "imageSize 0"); break;
-    case 16: io.K1 = 1e10 / (s * s), c.bad(BAD_PARAM, "K1 out of range"); break;
-    case 17: io.B1 = 0.7, c.bad(BAD_PARAM, "B1 = 0.7"); break;
-    case 18: io.x0 = 1e300, c.bad(BAD_PARAM, "x0 = 1e300"); break;
-    case 19: io.pixelSize = cv::Vec2d(1e-300, 1e-300), c.bad(BAD_PARAM, "pixelSize 1e-300"); break;
-    default: break;
-    }
-    return io;
-}
-
 //! The values of an interior orientation (for the finiteness check).
 std::vector<double> interiorValues(const r::InteriorOrientation& io)
 {
@@ -256,6 +221,40 @@ void checkBundleOutputs(Call& c, const BundleCase& b, double sigma0,
 }
 
 }  // namespace
+
+r::InteriorOrientation pickInterior(Tape& t, Call& c, const char* name)
+{
+    r::InteriorOrientation io;
+    io.imageSize = cv::Size(1000, 800);
+    const bool mm = t.pick(2) == 1;
+    io.pixelSize = mm ? cv::Vec2d(0.005, 0.005) : cv::Vec2d(0, 0);
+    io.c = mm ? 5.0 : 1000.0;
+    const double s = 0.5 * std::hypot(1000.0, 800.0) * (mm ? 0.005 : 1.0), eps = 0.02;
+    io.x0 = 0.01 * s, io.y0 = -0.02 * s;
+    io.K1 = eps / (s * s), io.K2 = -0.3 * eps / std::pow(s, 4), io.P1 = 1e-3 / s;
+    const int field = t.choose(20, 10);
+    static const char* const names[20] = {
+        "",     "",         "",           "",       "",         "",         "",
+        "",     "",         "",           "c=0",    "c=NaN",    "c=-1",     "c=1e300",
+        "px<0", "size 0x0", "K1=1e10/s2", "B1=0.7", "x0=1e300", "px=1e-300"};
+    c.note(std::string(name) + "{" + (mm ? "mm" : "px") + (field >= 10 ? " " : "") + names[field] +
+           "}");
+    switch (field)
+    {
+    case 10: io.c = 0, c.bad(BAD_PARAM, "c = 0"); break;
+    case 11: io.c = kNaN, c.bad(BAD_NONFINITE, "c NaN"); break;
+    case 12: io.c = -1, c.bad(BAD_PARAM, "c < 0"); break;
+    case 13: io.c = 1e300, c.bad(BAD_PARAM, "c = 1e300"); break;
+    case 14: io.pixelSize = cv::Vec2d(-0.005, 0.005), c.bad(BAD_PARAM, "pixelSize < 0"); break;
+    case 15: io.imageSize = cv::Size(0, 0), c.bad(BAD_PARAM, "imageSize 0"); break;
+    case 16: io.K1 = 1e10 / (s * s), c.bad(BAD_PARAM, "K1 out of range"); break;
+    case 17: io.B1 = 0.7, c.bad(BAD_PARAM, "B1 = 0.7"); break;
+    case 18: io.x0 = 1e300, c.bad(BAD_PARAM, "x0 = 1e300"); break;
+    case 19: io.pixelSize = cv::Vec2d(1e-300, 1e-300), c.bad(BAD_PARAM, "pixelSize 1e-300"); break;
+    default: break;
+    }
+    return io;
+}
 
 void fuzzInteriorToOpenCV(Tape& t, Call& c)
 {

@@ -24,6 +24,7 @@
 #include <thread>
 
 #include "fuzz_entries.hpp"
+#include "fuzz_files.hpp"
 
 namespace rfuzz {
 
@@ -394,6 +395,7 @@ std::vector<EntryStats> runJobs(const JobSource& source, const DriverOptions& op
             agg.printClassification();
         return agg.stats();
     }
+    scratchDir();  // one for the runners (they end with _exit): removed when this process exits
     size_t start = 0;
     while (start < source.size())
     {

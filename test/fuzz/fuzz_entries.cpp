@@ -59,6 +59,14 @@ const std::vector<Entry>& entries()
         {"interiorFromOpenCV", fuzzInteriorFromOpenCV},
         {"adjustBundle", fuzzAdjustBundle},
         {"interiorFromBlockCamera", fuzzInteriorFromBlockCamera},
+        // the files of the block and the bundle adjustment (fuzz_block.hpp)
+        {"readBlock", fuzzReadBlock},
+        {"writeBlock", fuzzWriteBlock},
+        {"writeBlockResult", fuzzWriteBlockResult},
+        {"readBlockResult", fuzzReadBlockResult},
+        {"writeColmapModel", fuzzWriteColmapModel},
+        {"writeBundleResult", fuzzWriteBundleResult},
+        {"writeBundleColmap", fuzzWriteBundleColmap},
     };
     return table;
 }

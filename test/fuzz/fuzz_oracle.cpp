@@ -20,7 +20,7 @@ std::string badNames(unsigned mask)
 {
     static const char* const names[] = {"count", "mismatch", "nonfinite", "depth",      "layout",
                                         "focal", "camera",   "dist",      "degenerate", "param",
-                                        "enum",  "coplanar", "identical", "range"};
+                                        "enum",  "coplanar", "identical", "range",      "name"};
     std::string out;
     for (unsigned i = 0; i < sizeof(names) / sizeof(names[0]); ++i)
         if (mask & (1u << i))

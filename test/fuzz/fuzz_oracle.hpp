@@ -49,7 +49,8 @@ enum Bad : unsigned
     BAD_ENUM = 1u << 10,       //!< an enumeration value that does not exist
     BAD_COPLANAR = 1u << 11,   //!< exactly coplanar known points (excluded by some methods)
     BAD_IDENTICAL = 1u << 12,  //!< all points of an image identical
-    BAD_RANGE = 1u << 13       //!< outside the supported range of opencv2/resection.hpp
+    BAD_RANGE = 1u << 13,      //!< outside the supported range of opencv2/resection.hpp
+    BAD_NAME = 1u << 14        //!< a file, directory or image name the function refuses
 };
 
 /** The rules every function follows (opencv2/resection.hpp, "Rules for every function"): inputs

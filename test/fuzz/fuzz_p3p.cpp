@@ -3,6 +3,7 @@
 // Generators of p3p.hpp: spaceResection, solveP3P, the Pope conversions and the
 // exterior-orientation <-> rvec/tvec conversions.
 #include <cmath>
+#include <memory>
 
 #include "fuzz_entries.hpp"
 
@@ -39,6 +40,30 @@ const r::P3PParams* pickP3PParams(Tape& t, Call& c, r::P3PParams& params)
     if (!(params.maxRayError > 0.0 && params.maxRayError <= kPi / 2))
         c.bad(BAD_PARAM, "params.maxRayError");
     return &params;
+}
+
+//! The quality outputs of solveP3P with P3PParams: one value per solution, conditioning in
+//! [0, 1] (a fixed-size output keeps its size), approximate CV_8U 0/1.
+void checkConditioning(Call& c, OutputArg& conditioning, const cv::Mat& approximate, int ret)
+{
+    const std::vector<cv::Mat> arrays = conditioning.check(c, true);
+    const int n = arrays.size() == 1 ? static_cast<int>(arrays[0].total()) : 0;
+    if (!conditioning.none() && !conditioning.fixedSize() && arrays.size() <= 1)
+        c.contract(n == ret, "conditioning holds " + std::to_string(n) + " values for " +
+                                 std::to_string(ret) + " solutions");
+    if (!conditioning.fixedSize())
+        for (int i = 0; i < n && i < ret; ++i)
+        {
+            const double q = arrays[0].ptr<double>()[i];
+            c.contract(q >= 0.0 && q <= 1.0, "conditioning[" + std::to_string(i) + "] = " + num(q));
+        }
+    c.contract(
+        static_cast<int>(approximate.total()) == ret && (ret == 0 || approximate.type() == CV_8U),
+        "approximate holds " + std::to_string(approximate.total()) + " values of type " +
+            std::to_string(approximate.type()) + " for " + std::to_string(ret) + " solutions");
+    for (int i = 0; i < static_cast<int>(approximate.total()) && approximate.type() == CV_8U; ++i)
+        c.contract(approximate.at<uchar>(i) <= 1, "approximate[" + std::to_string(i) + "] = " +
+                                                      std::to_string(approximate.at<uchar>(i)));
 }
 
 }  // namespace
@@ -97,29 +122,22 @@ void fuzzSolveP3P(Tape& t, Call& c)
     OutputArg rvecs(t, c, "rvecs", 3, 1, false, true), tvecs(t, c, "tvecs", 3, 1, false, true);
     r::P3PParams params;
     const r::P3PParams* withParams = pickP3PParams(t, c, params);
-    cv::Mat conditioning, approximate;
+    // the conditioning output in every kind (read last: stored tapes keep their meaning)
+    std::unique_ptr<OutputArg> conditioning;
+    if (withParams)
+        conditioning = std::make_unique<OutputArg>(t, c, "conditioning", 4, 1);
+    cv::Mat approximate;
     int ret = -1;
     if (!c.run([&] {
             ret = withParams
                       ? r::solveP3P(o.in(), im.in(), k.in(), dist.in(), *withParams, rvecs.out(),
-                                    tvecs.out(), conditioning, approximate)
+                                    tvecs.out(), conditioning->out(), approximate)
                       : r::solveP3P(o.in(), im.in(), k.in(), dist.in(), rvecs.out(), tvecs.out());
         }))
         return;
     c.contract(ret >= 0 && ret <= 4, "returned " + std::to_string(ret) + " solutions");
     if (withParams)
-    {
-        c.contract(static_cast<int>(conditioning.total()) == ret &&
-                       static_cast<int>(approximate.total()) == ret,
-                   "conditioning/approximate hold " + std::to_string(conditioning.total()) + "/" +
-                       std::to_string(approximate.total()) + " values for " + std::to_string(ret) +
-                       " solutions");
-        for (int i = 0; i < static_cast<int>(conditioning.total()) && i < ret; ++i)
-        {
-            const double q = conditioning.at<double>(i);
-            c.contract(q >= 0.0 && q <= 1.0, "conditioning[" + std::to_string(i) + "] = " + num(q));
-        }
-    }
+        checkConditioning(c, *conditioning, approximate, ret);
     for (OutputArg* out : {&rvecs, &tvecs})
     {
         const std::vector<cv::Mat> arrays = out->check(c, true);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
-// Generators of the block stage: absolute_orientation.hpp, angles.hpp (fuzz_absolute.cpp), block.hpp
-// (fuzz_block.cpp), block_io.hpp (fuzz_block_io.cpp), bundle.hpp (fuzz_bundle.cpp), bundle_io.hpp
-// (fuzz_bundle_io.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
+// Generators of the block stage: absolute_orientation.hpp (fuzz_absolute.cpp), angles.hpp
+// (fuzz_angles.cpp), block.hpp (fuzz_block.cpp), block_io.hpp (fuzz_block_io.cpp), bundle.hpp
+// (fuzz_bundle.cpp), bundle_io.hpp (fuzz_bundle_io.cpp). Registered at the end of the entry table (fuzz_entries.cpp).
 #ifndef RESECTION_FUZZ_BLOCK_HPP
 #define RESECTION_FUZZ_BLOCK_HPP
 
@@ -15,7 +15,7 @@ void fuzzEstimateSimilarity3D(Tape& t, Call& c);
 void fuzzEstimateSimilarity3DReport(Tape& t, Call& c);
 void fuzzEstimateSimilarity3DRansac(Tape& t, Call& c);
 void fuzzEstimateSimilarity3DRansacReport(Tape& t, Call& c);
-// ---- angles.hpp (fuzz_absolute.cpp) -------------------------------------------------------------
+// ---- angles.hpp (fuzz_angles.cpp) -------------------------------------------------------------
 void fuzzRotationToAngles(Tape& t, Call& c);
 void fuzzAnglesToRotation(Tape& t, Call& c);
 void fuzzRotationToAnglesCv(Tape& t, Call& c);

@@ -14,7 +14,7 @@ find_package(Threads REQUIRED)
 set(_fuzz_core_sources
     fuzz_oracle.cpp fuzz_args.cpp fuzz_outputs.cpp fuzz_scene.cpp fuzz_entries.cpp
     fuzz_p3p.cpp fuzz_critical.cpp fuzz_pnp_ransac.cpp fuzz_relative.cpp fuzz_relative_rt.cpp
-    fuzz_twin_p4p.cpp fuzz_absolute.cpp fuzz_angles.cpp fuzz_block.cpp fuzz_bundle.cpp fuzz_files.cpp
+    fuzz_twin_p4p.cpp fuzz_absolute.cpp fuzz_angles.cpp fuzz_block.cpp fuzz_orient_block.cpp fuzz_bundle.cpp fuzz_files.cpp
     fuzz_block_io.cpp fuzz_bundle_io.cpp)
 set(_fuzz_core_headers
     fuzz_tape.hpp fuzz_oracle.hpp fuzz_args.hpp fuzz_scene.hpp fuzz_entries.hpp fuzz_relative.hpp

@@ -20,7 +20,7 @@ void fuzzRotationToAngles(Tape& t, Call& c);
 void fuzzAnglesToRotation(Tape& t, Call& c);
 void fuzzRotationToAnglesCv(Tape& t, Call& c);
 void fuzzAnglesToRotationCv(Tape& t, Call& c);
-// ---- block.hpp (fuzz_block.cpp) -----------------------------------------------------------------
+// ---- block.hpp (fuzz_block.cpp: the blocks; fuzz_orient_block.cpp: the call, its checks) ----
 void fuzzOrientBlock(Tape& t, Call& c);
 /** A block of photographs for orientBlock and the block files: the truth (points X, rotations R
 world -> camera, centres C), the observation rows, and the arguments built from them. */
@@ -42,6 +42,9 @@ struct BlockCase
 /** The arguments of an orientBlock call from the tape, in its tape order: scene, rows (with
 hostile edits), the observations argument, cameras, options, control points; marks what it built. */
 void pickBlock(Tape& t, Call& c, BlockCase& b);
+//! A clean noise-free block of general, plane or huge shape, CV_64F, without control: its result
+//! must have the relative geometry of the truth.
+bool exactBlock(const BlockCase& b);
 //! Camera at C looking at the origin, rolled (OpenCV frame, world -> camera).
 cv::Matx33d lookAtOrigin(const cv::Vec3d& C, double roll);
 // ---- block_io.hpp (fuzz_block_io.cpp) -----------------------------------------------------------

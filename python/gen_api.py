@@ -162,120 +162,160 @@ def enum_expression(expr, enums, cur_enum):
     return int(eval(" ".join(out), {"__builtins__": {}}, {}))
 
 
-def parse_header(path, funcs, structs, enums):
-    lines = open(path, encoding="utf-8").read().split("\n")
-    i, n = 0, len(lines)
-    doc = ""
-    pending = []  # //! lines before a field / value
-    cur_struct = None
-    cur_enum = None
-    while i < n:
-        line = lines[i]
-        s = line.strip()
-        if s.startswith("/**"):
-            # docstring block (hdr_parser: rest of the first stripped line, then raw lines)
-            first = s[3:]
-            if "*/" in first:
-                doc_text = first[: first.find("*/")].strip()
-                i += 1
-            else:
-                rest = []
-                i += 1
-                while i < n and "*/" not in lines[i]:
-                    rest.append(lines[i] + "\n")
-                    i += 1
-                last = lines[i].strip()
-                rest.append(last[: last.find("*/")] + "\n")
-                doc_text = clean_doc(first, rest)
-                i += 1
-            if cur_struct is not None or cur_enum is not None:
-                pending = [" ".join(doc_text.split())]
-            else:
-                doc = doc_text
-            continue
-        if s.startswith("//!") and not s.startswith("//!<"):
-            if "@addtogroup" in s or s.startswith("//! @}") or s == "//!":
-                i += 1
-                continue
-            pending.append(s)
-            i += 1
-            continue
-        if cur_enum is not None:
-            if s.startswith("};"):
-                enums.append(cur_enum)
-                cur_enum = None
-                pending = []
-            else:
-                m = re.match(r"([A-Z_0-9]+)\s*=\s*([-0-9]+),?\s*(//!<.*)?$", s)
-                if m:
-                    text = comment_text(pending + ([m.group(3)] if m.group(3) else []))
-                    cur_enum.values.append((m.group(1), int(m.group(2)), text))
-                    pending = []
-                else:
-                    # a value given by an expression of earlier constants, possibly over several
-                    # lines (INTERIOR_PAPER = INTERIOR_C | INTERIOR_X0 | ...,)
-                    m = re.match(r"([A-Z_0-9]+)\s*=\s*(.*)$", s)
-                    if m:
-                        name, expr = m.group(1), m.group(2)
-                        while not expr.rstrip().endswith(",") and i + 1 < n and \
-                                not lines[i + 1].strip().startswith("};"):
-                            i += 1
-                            expr += " " + lines[i].strip()
-                        expr, _, comment = expr.partition("//!<")
-                        value = enum_expression(expr.strip().rstrip(","), enums, cur_enum)
-                        text = comment_text(pending + (["//!<" + comment] if comment else []))
-                        cur_enum.values.append((name, value, text))
-                        pending = []
-            i += 1
-            continue
-        m = re.match(r"enum\s+([A-Za-z_0-9]+)\s*$", s)
-        if m and i + 1 < n and lines[i + 1].strip() == "{":
-            cur_enum = Enum(m.group(1), comment_text(pending) or doc)
-            pending, doc = [], ""
-            i += 2
-            continue
-        m = re.match(r"struct\s+CV_EXPORTS_W_SIMPLE\s+([A-Za-z_0-9]+)", s)
+class HeaderParser:
+    """One header, line by line: the docstring and the //! lines waiting for their declaration,
+    and the struct or enum being read. Each step takes the lines of one construct."""
+
+    def __init__(self, lines, funcs, structs, enums):
+        self.lines, self.n = lines, len(lines)
+        self.funcs, self.structs, self.enums = funcs, structs, enums
+        self.i = 0
+        self.doc = ""
+        self.pending = []  # //! lines before a field / value
+        self.cur_struct = None
+        self.cur_enum = None
+
+    def run(self):
+        steps = (self.doc_block, self.doc_line, self.enum_body, self.enum_start, self.struct_start,
+                 self.struct_body, self.function)
+        while self.i < self.n:
+            s = self.lines[self.i].strip()
+            if not any(step(s) for step in steps):
+                self.other(s)
+                self.i += 1
+
+    def doc_block(self, s):
+        """A docstring block (hdr_parser: rest of the first stripped line, then raw lines)."""
+        if not s.startswith("/**"):
+            return False
+        first = s[3:]
+        if "*/" in first:
+            doc_text = first[: first.find("*/")].strip()
+        else:
+            rest = []
+            self.i += 1
+            while self.i < self.n and "*/" not in self.lines[self.i]:
+                rest.append(self.lines[self.i] + "\n")
+                self.i += 1
+            last = self.lines[self.i].strip()
+            rest.append(last[: last.find("*/")] + "\n")
+            doc_text = clean_doc(first, rest)
+        self.i += 1
+        if self.cur_struct is not None or self.cur_enum is not None:
+            self.pending = [" ".join(doc_text.split())]
+        else:
+            self.doc = doc_text
+        return True
+
+    def doc_line(self, s):
+        if not s.startswith("//!") or s.startswith("//!<"):
+            return False
+        if not ("@addtogroup" in s or s.startswith("//! @}") or s == "//!"):
+            self.pending.append(s)
+        self.i += 1
+        return True
+
+    def enum_body(self, s):
+        if self.cur_enum is None:
+            return False
+        if s.startswith("};"):
+            self.enums.append(self.cur_enum)
+            self.cur_enum = None
+            self.pending = []
+        else:
+            self.enum_value(s)
+        self.i += 1
+        return True
+
+    def enum_value(self, s):
+        m = re.match(r"([A-Z_0-9]+)\s*=\s*([-0-9]+),?\s*(//!<.*)?$", s)
         if m:
-            cur_struct = Struct(m.group(1), doc or comment_text(pending))
-            doc, pending = "", []
-            i += 1
-            continue
-        if cur_struct is not None:
-            if s.startswith("};"):
-                structs.append(cur_struct)
-                cur_struct = None
-                pending = []
-            elif s.startswith("CV_PROP_RW"):
-                m = re.match(r"CV_PROP_RW\s+(.+?)\s+([A-Za-z_0-9]+);\s*(//!<.*)?$", s)
-                text = comment_text(pending + ([m.group(3)] if m.group(3) else []))
-                cur_struct.fields.append(Field(m.group(1), m.group(2), text))
-                pending = []
-            elif s.startswith("CV_WRAP"):
-                pending = []
-            i += 1
-            continue
-        if s.startswith("CV_EXPORTS_W ") or s == "CV_EXPORTS_W" or s.startswith("CV_EXPORTS_AS("):
-            decl = s
-            while ";" not in decl:
-                i += 1
-                decl += " " + lines[i].strip()
-            decl = decl[: decl.rfind(";")]
-            pyname = None
-            m = re.match(r"CV_EXPORTS_AS\(\s*(\w+)\s*\)\s*(.*)$", decl)
-            if m:  # Python name differs from the C++ one (hdr_parser: CV_EXPORTS_AS = CV_WRAP_AS)
-                pyname, decl = m.group(1), "CV_EXPORTS_W " + m.group(2)
-            m = re.match(r"CV_EXPORTS_W\s+(.+?)\s*([A-Za-z_0-9]+)\s*\((.*)\)\s*$", decl)
-            rettype, name, argtext = m.group(1), m.group(2), m.group(3)
-            args = [Arg(a) for a in split_args(argtext)]
-            funcs.append(Func(pyname or name, rettype.strip(), args, doc))
-            doc, pending = "", []
-            i += 1
-            continue
+            text = comment_text(self.pending + ([m.group(3)] if m.group(3) else []))
+            self.cur_enum.values.append((m.group(1), int(m.group(2)), text))
+            self.pending = []
+            return
+        # a value given by an expression of earlier constants, possibly over several lines
+        # (INTERIOR_PAPER = INTERIOR_C | INTERIOR_X0 | ...,)
+        m = re.match(r"([A-Z_0-9]+)\s*=\s*(.*)$", s)
+        if not m:
+            return
+        name, expr = m.group(1), m.group(2)
+        while not expr.rstrip().endswith(",") and self.i + 1 < self.n and \
+                not self.lines[self.i + 1].strip().startswith("};"):
+            self.i += 1
+            expr += " " + self.lines[self.i].strip()
+        expr, _, comment = expr.partition("//!<")
+        value = enum_expression(expr.strip().rstrip(","), self.enums, self.cur_enum)
+        text = comment_text(self.pending + (["//!<" + comment] if comment else []))
+        self.cur_enum.values.append((name, value, text))
+        self.pending = []
+
+    def enum_start(self, s):
+        m = re.match(r"enum\s+([A-Za-z_0-9]+)\s*$", s)
+        if not (m and self.i + 1 < self.n and self.lines[self.i + 1].strip() == "{"):
+            return False
+        self.cur_enum = Enum(m.group(1), comment_text(self.pending) or self.doc)
+        self.pending, self.doc = [], ""
+        self.i += 2
+        return True
+
+    def struct_start(self, s):
+        m = re.match(r"struct\s+CV_EXPORTS_W_SIMPLE\s+([A-Za-z_0-9]+)", s)
+        if not m:
+            return False
+        self.cur_struct = Struct(m.group(1), self.doc or comment_text(self.pending))
+        self.doc, self.pending = "", []
+        self.i += 1
+        return True
+
+    def struct_body(self, s):
+        if self.cur_struct is None:
+            return False
+        if s.startswith("};"):
+            self.structs.append(self.cur_struct)
+            self.cur_struct = None
+            self.pending = []
+        elif s.startswith("CV_PROP_RW"):
+            m = re.match(r"CV_PROP_RW\s+(.+?)\s+([A-Za-z_0-9]+);\s*(//!<.*)?$", s)
+            text = comment_text(self.pending + ([m.group(3)] if m.group(3) else []))
+            self.cur_struct.fields.append(Field(m.group(1), m.group(2), text))
+            self.pending = []
+        elif s.startswith("CV_WRAP"):
+            self.pending = []
+        self.i += 1
+        return True
+
+    def function(self, s):
+        if not (s.startswith("CV_EXPORTS_W ") or s == "CV_EXPORTS_W" or
+                s.startswith("CV_EXPORTS_AS(")):
+            return False
+        decl = s
+        while ";" not in decl:
+            self.i += 1
+            decl += " " + self.lines[self.i].strip()
+        decl = decl[: decl.rfind(";")]
+        pyname = None
+        m = re.match(r"CV_EXPORTS_AS\(\s*(\w+)\s*\)\s*(.*)$", decl)
+        if m:  # Python name differs from the C++ one (hdr_parser: CV_EXPORTS_AS = CV_WRAP_AS)
+            pyname, decl = m.group(1), "CV_EXPORTS_W " + m.group(2)
+        m = re.match(r"CV_EXPORTS_W\s+(.+?)\s*([A-Za-z_0-9]+)\s*\((.*)\)\s*$", decl)
+        rettype, name, argtext = m.group(1), m.group(2), m.group(3)
+        args = [Arg(a) for a in split_args(argtext)]
+        self.funcs.append(Func(pyname or name, rettype.strip(), args, self.doc))
+        self.doc, self.pending = "", []
+        self.i += 1
+        return True
+
+    def other(self, s):
+        """Any other code line ends a docstring (not namespace or closing braces) and //! lines."""
         if s and not s.startswith("//") and not s.startswith("#"):
             if not s.startswith("namespace") and not s.startswith("}"):
-                doc = ""
-            pending = []
-        i += 1
+                self.doc = ""
+            self.pending = []
+
+
+def parse_header(path, funcs, structs, enums):
+    HeaderParser(open(path, encoding="utf-8").read().split("\n"), funcs, structs, enums).run()
 
 
 # ---- C++ output --------------------------------------------------------------------------------

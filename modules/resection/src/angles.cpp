@@ -9,6 +9,7 @@
 
 #include "angles_core.hpp"
 #include "array_io.hpp"
+#include "numerics.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 
@@ -122,8 +123,6 @@ Eigen::Matrix3d anglesToRotation(const Eigen::Vector3d& a, int order)
 
 namespace {
 
-const Eigen::Matrix3d kFlip = Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> cv
-
 void checkOrder(int order, bool adaptiveAllowed, const char* fn)
 {
     const int lowest = adaptiveAllowed ? ANGLE_ORDER_ADAPTIVE : ANGLE_ORDER_OMEGA_PHI_KAPPA;
@@ -161,12 +160,11 @@ Eigen::Matrix3d readRotation(const Mat& m, const char* fn, const char* name)
     Eigen::Matrix3d e;
     cv2eigen(x, e);
     if (!core::isRotationMatrix(e, 1e-6))
-        CV_Error(
-            Error::StsBadArg,
-            format("%s: %s is not a rotation matrix (|%s %s^T - I| = %g and |det %s - 1| = "
-                   "%g must be <= 1e-6; first row [%g %g %g])",
-                   fn, name, name, name, (e * e.transpose() - Eigen::Matrix3d::Identity()).norm(),
-                   name, std::abs(e.determinant() - 1.0), x(0, 0), x(0, 1), x(0, 2)));
+        CV_Error(Error::StsBadArg,
+                 format("%s: %s is not a rotation matrix (|%s %s^T - I| = %g and |det %s - 1| = "
+                        "%g must be <= 1e-6; first row [%g %g %g])",
+                        fn, name, name, name, core::orthogonalityDefect(e), name,
+                        std::abs(e.determinant() - 1.0), x(0, 0), x(0, 1), x(0, 2)));
     return e;
 }
 
@@ -222,7 +220,8 @@ int rotationToAnglesCv(InputArray R, Vec3d& angles, int order)
     }
     else
         Rcv = readRotation(m, "rotationToAnglesCv", "R");
-    return decompose(Eigen::Matrix3d(Rcv.transpose() * kFlip), angles, order);  // M = R^T F
+    return decompose(Eigen::Matrix3d(Rcv.transpose() * core::photogrammetricFlip()), angles,
+                     order);  // M = R^T F
 }
 
 Matx33d anglesToRotationCv(const Vec3d& angles, int order)
@@ -230,7 +229,7 @@ Matx33d anglesToRotationCv(const Vec3d& angles, int order)
     checkOrder(order, false, "anglesToRotationCv");
     const Eigen::Matrix3d M =
         core::anglesToRotation(readAngles(angles, "anglesToRotationCv"), order);
-    return toMatx(kFlip * M.transpose());  // R = F M^T
+    return toMatx(core::photogrammetricFlip() * M.transpose());  // R = F M^T
 }
 
 }  // namespace resection

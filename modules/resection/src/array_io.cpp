@@ -463,6 +463,28 @@ void clearOutput(OutputArray out)
         out.release();
 }
 
+void checkFlagOutput(OutputArray out, const char* name)
+{
+    if (out.needed() && out.fixedType() && out.depth() != CV_8U)
+        CV_Error(Error::StsUnsupportedFormat,
+                 format("%s: the output must be CV_8U, got depth %d", name, out.depth()));
+}
+
+void writeFlags(OutputArray out, const std::vector<uchar>& flags)
+{
+    if (!out.needed())
+        return;
+    if (flags.empty())
+    {
+        clearOutput(out);
+        return;
+    }
+    out.create(static_cast<int>(flags.size()), 1, CV_8U);
+    Mat m = out.getMat();
+    for (size_t i = 0; i < flags.size(); ++i)
+        m.at<uchar>(static_cast<int>(i)) = flags[i];
+}
+
 }  // namespace detail
 }  // namespace resection
 }  // namespace cv

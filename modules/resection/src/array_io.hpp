@@ -109,6 +109,12 @@ void checkFloatOutput(OutputArray out, const char* name);
 //! The same for an index output: a needed output with a fixed type must be CV_32S.
 void checkIndexOutput(OutputArray out, const char* name);
 
+//! The same for a flag output (writeFlags()): a needed output with a fixed type must be CV_8U.
+void checkFlagOutput(OutputArray out, const char* name);
+
+//! Writes flags (0 / 1) as an Nx1 CV_8U array if out is needed; an empty output for none.
+void writeFlags(OutputArray out, const std::vector<uchar>& flags);
+
 }  // namespace detail
 }  // namespace resection
 }  // namespace cv

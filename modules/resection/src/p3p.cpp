@@ -115,30 +115,6 @@ void checkParams(const P3PParams& params)
             format("params.maxRayError must lie in (0, pi/2] radians, got %g", params.maxRayError));
 }
 
-// Throws unless a needed output can hold the CV_8U flags (checked before any work).
-void checkFlagOutput(OutputArray out, const char* name)
-{
-    if (out.needed() && out.fixedType() && out.depth() != CV_8U)
-        CV_Error(Error::StsUnsupportedFormat,
-                 format("%s: the output must be CV_8U, got depth %d", name, out.depth()));
-}
-
-// Writes the flags as an Nx1 CV_8U array (empty for none), if needed.
-void writeFlags(OutputArray out, const std::vector<uchar>& flags)
-{
-    if (!out.needed())
-        return;
-    if (flags.empty())
-    {
-        detail::clearOutput(out);
-        return;
-    }
-    out.create(static_cast<int>(flags.size()), 1, CV_8U);
-    Mat m = out.getMat();
-    for (size_t i = 0; i < flags.size(); ++i)
-        m.at<uchar>(static_cast<int>(i)) = flags[i];
-}
-
 int spaceResectionImpl(InputArray objectPoints, InputArray imageCoordinates,
                        double principalDistance, const P3PParams& params,
                        std::vector<ExteriorOrientation>& solutions)
@@ -195,7 +171,7 @@ int solveP3PImpl(InputArray objectPoints, InputArray imagePoints, InputArray cam
     detail::checkFloatOutput(rvecs, "rvecs");
     detail::checkFloatOutput(tvecs, "tvecs");
     detail::checkFloatOutput(conditioning, "conditioning");
-    checkFlagOutput(approximate, "approximate");
+    detail::checkFlagOutput(approximate, "approximate");
     const Matx33d K = detail::readCameraMatrix(cameraMatrix);
     const bool distorted = detail::readDistortion(distCoeffs);
     detail::normalisePixels(x[0].val, n, K, distCoeffs, distorted);
@@ -232,7 +208,7 @@ int solveP3PImpl(InputArray objectPoints, InputArray imagePoints, InputArray cam
         detail::writeMatrix(conditioning, cond.data(), count, 1, "conditioning");
     else if (conditioning.needed())
         detail::clearOutput(conditioning);
-    writeFlags(approximate, approx);
+    detail::writeFlags(approximate, approx);
     return count;
 }
 

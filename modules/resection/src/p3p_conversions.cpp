@@ -8,6 +8,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "array_io.hpp"
+#include "numerics.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 
@@ -15,9 +16,6 @@ namespace cv {
 namespace resection {
 
 namespace {
-
-const Eigen::Matrix3d kFlip =
-    Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> OpenCV
 
 Eigen::Vector4d unitPope(const Vec4d& pope, const char* name)
 {
@@ -56,7 +54,7 @@ void exteriorOrientationToRvecTvec(const ExteriorOrientation& eo, OutputArray rv
     detail::checkCoordinates(eo.station.val, 1, 3, "exteriorOrientationToRvecTvec: eo.station");
     const Eigen::Vector3d S(eo.station[0], eo.station[1], eo.station[2]);
     // From the Pope parameters, so that the result stays a rotation even if eo.R was edited.
-    const Eigen::Matrix3d Rcv = kFlip * core::popeMatrix(q);
+    const Eigen::Matrix3d Rcv = core::photogrammetricFlip() * core::popeMatrix(q);
     const Eigen::Vector3d r = core::rotationVector(Rcv);
     const Eigen::Vector3d t = -(Rcv * S);
     detail::writeVector(rvec, Vec3d(r.x(), r.y(), r.z()), "rvec");
@@ -68,7 +66,7 @@ ExteriorOrientation exteriorOrientationFromRvecTvec(InputArray rvec, InputArray 
     const Vec3d r = detail::readVector3(rvec, "rvec");
     const Vec3d t = detail::readVector3(tvec, "tvec");
     const Eigen::Matrix3d Rcv = core::rotationFromVector(Eigen::Vector3d(r[0], r[1], r[2]));
-    const Eigen::Matrix3d R = kFlip * Rcv;
+    const Eigen::Matrix3d R = core::photogrammetricFlip() * Rcv;
     const Eigen::Vector3d S = -(Rcv.transpose() * Eigen::Vector3d(t[0], t[1], t[2]));
     ExteriorOrientation eo;
     eo.pope = [&] {

@@ -9,6 +9,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "array_io.hpp"
+#include "numerics.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
 
@@ -16,13 +17,6 @@ namespace cv {
 namespace resection {
 
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& b)
-{
-    Eigen::Matrix3d S;
-    S << 0, -b.z(), b.y(), b.z(), 0, -b.x(), -b.y(), b.x(), 0;
-    return S;
-}
 
 // Eq. 61 as a quadratic form in camera-frame rays v: det[B; R1^T v; R2^T v] = v^T Q v with
 // Q = sym(-R1 [B]x R2^T), B = C2 - C1 (eq. 60). Ri: object -> camera, Ci: stations. Valid in any
@@ -36,7 +30,7 @@ Eigen::Matrix3d criticalCone(const Eigen::Matrix3d& R1, const Eigen::Vector3d& C
         CV_Error(Error::StsBadArg,
                  "critical curve: the two solutions coincide or share the station (zero base): no "
                  "cone");
-    const Eigen::Matrix3d M = -R1 * skew(B) * R2.transpose();
+    const Eigen::Matrix3d M = -R1 * core::crossProductMatrix(B) * R2.transpose();
     const Eigen::Matrix3d Q = 0.5 * (M + M.transpose());
     const double len = Q.norm();
     if (!(len > 1e-12))

@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "numerics.hpp"
+
 namespace cv {
 namespace resection {
 namespace core {
@@ -69,16 +71,6 @@ Eigen::Matrix<double, N, 1> unitVector(const Eigen::Matrix<double, N, 1>& v)
         return Eigen::Matrix<double, N, 1>::Zero();
     const Eigen::Matrix<double, N, 1> w = v / big;
     return w / w.norm();
-}
-
-//! Whether R is a rotation matrix: finite, |R R^T - I|_F <= tol and |det R - 1| <= tol. NaN-safe
-//! (a product that overflows fails the test instead of passing it).
-inline bool isRotationMatrix(const Eigen::Matrix3d& R, double tol)
-{
-    if (!R.allFinite() || !(R.cwiseAbs().maxCoeff() <= 2.0))
-        return false;
-    const double orthogonality = (R * R.transpose() - Eigen::Matrix3d::Identity()).norm();
-    return orthogonality <= tol && std::abs(R.determinant() - 1.0) <= tol;
 }
 
 }  // namespace core

@@ -197,12 +197,6 @@ Eigen::Vector4d readDistances(InputArray d, const char* name)
     return D;
 }
 
-void writeColumn(OutputArray out, const std::vector<double>& v, const char* name)
-{
-    if (out.needed())
-        detail::writeMatrix(out, v.data(), static_cast<int>(v.size()), 1, name);
-}
-
 static_assert(static_cast<int>(core::TwinMethod::VirtualBasis) == TWIN_P4P_VIRTUAL_BASIS &&
                   static_cast<int>(core::TwinMethod::LeastSquares) == TWIN_P4P_LEAST_SQUARES &&
                   static_cast<int>(core::TwinMethod::Paper) == TWIN_P4P_PAPER,
@@ -260,8 +254,8 @@ void intersectAll(const KnownPoints& known, const Matrix34d& knownL, const Eigen
             r[i] = gi * known.scale;
     }
     detail::writeMatrix(points3d, xyz.data(), n, 3, "points3d");
-    writeColumn(quality, q, "quality");
-    writeColumn(residuals, r, "residuals");
+    detail::writeMatrix(quality, q.data(), static_cast<int>(q.size()), 1, "quality");
+    detail::writeMatrix(residuals, r.data(), static_cast<int>(r.size()), 1, "residuals");
 }
 
 Matrix34d firstFour(const Eigen::Matrix3Xd& m) { return m.leftCols<4>(); }

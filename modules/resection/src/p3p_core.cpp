@@ -6,106 +6,27 @@
 #include "p3p_core.hpp"
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 
+#include "p3p_stages.hpp"
 #include "pope.hpp"
 #include "quartic.hpp"
 
 namespace cv {
 namespace resection {
 namespace core {
+namespace zengwang {
 
 namespace {
-
-inline double largest(double a, double b, double c) { return std::max(std::max(a, b), c); }
 
 // Distances R1, R2, R3 from the station to the control points (eqs. 12-14 unknowns).
 struct Distances
 {
     double r[3];
-};
-
-// Coefficients of eqs. 12-14: r_i^2 - c_k r_i r_j + r_j^2 = L_k^2 for the pairs (1,2), (2,3), (3,1).
-struct CosineLaw
-{
-    double D1, E1, F1;     // 2 cos(theta_12), 2 cos(theta_23), 2 cos(theta_31)   (eq. 10)
-    double L1s, L2s, L3s;  // squared sides |23|^2, |31|^2, |12|^2               (eqs. 2-4)
-
-    void residuals(const double* r, double* f) const
-    {
-        f[0] = r[0] * r[0] - D1 * r[0] * r[1] + r[1] * r[1] - L3s;  // eq. 12
-        f[1] = r[1] * r[1] - E1 * r[1] * r[2] + r[2] * r[2] - L1s;  // eq. 13
-        f[2] = r[2] * r[2] - F1 * r[2] * r[0] + r[0] * r[0] - L2s;  // eq. 14
-    }
-
-    // Jacobian of eqs. 12-14 with respect to (R1, R2, R3): J = [j0 j1 0; 0 j2 j3; j4 0 j5].
-    void jacobian(const double* x, double* j) const
-    {
-        j[0] = 2 * x[0] - D1 * x[1], j[1] = 2 * x[1] - D1 * x[0];
-        j[2] = 2 * x[1] - E1 * x[2], j[3] = 2 * x[2] - E1 * x[1];
-        j[4] = 2 * x[0] - F1 * x[2], j[5] = 2 * x[2] - F1 * x[0];
-    }
-
-    // |det J| / (|J_1| |J_2| |J_3|) at r (P3PSolution::conditioning): scale-free, in [0, 1], zero
-    // where J is singular (the danger cylinder).
-    double conditioning(const double* r) const
-    {
-        double j[6];
-        jacobian(r, j);
-        const double det = j[0] * j[2] * j[5] + j[1] * j[3] * j[4];
-        const double rows =
-            (j[0] * j[0] + j[1] * j[1]) * (j[2] * j[2] + j[3] * j[3]) * (j[4] * j[4] + j[5] * j[5]);
-        return rows > 0.0 ? std::min(1.0, std::abs(det) / std::sqrt(rows)) : 0.0;
-    }
-
-    // Newton steps on eqs. 12-14 (Cramer's rule on the 3x3 Jacobian), each kept only if it
-    // lowers the residual. Removes the error tail of the square roots of eqs. 28-31. Returns the
-    // residual of the polished r.
-    double polish(double* r) const
-    {
-        double f[3];
-        residuals(r, f);
-        double best = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
-        double x[3] = {r[0], r[1], r[2]};
-        for (int it = 0; it < 12 && best > 0.0; ++it)
-        {
-            const double j00 = 2 * x[0] - D1 * x[1], j01 = 2 * x[1] - D1 * x[0];
-            const double j11 = 2 * x[1] - E1 * x[2], j12 = 2 * x[2] - E1 * x[1];
-            const double j20 = 2 * x[0] - F1 * x[2], j22 = 2 * x[2] - F1 * x[0];
-            // J = [j00 j01 0; 0 j11 j12; j20 0 j22]
-            const double det = j00 * (j11 * j22) - j01 * (-j12 * j20);
-            if (det == 0.0 || !std::isfinite(det))
-                return best;
-            const double inv = 1.0 / det;
-            const double d0 = (f[0] * (j11 * j22) - j01 * (f[1] * j22 - j12 * f[2])) * inv;
-            const double d1 = (j00 * (f[1] * j22 - j12 * f[2]) - f[0] * (-j12 * j20)) * inv;
-            const double d2 =
-                (j00 * (j11 * f[2]) - j01 * (-f[1] * j20) + f[0] * (-j11 * j20)) * inv;
-            x[0] -= d0;
-            x[1] -= d1;
-            x[2] -= d2;
-            residuals(x, f);
-            const double nb = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
-            if (!std::isfinite(nb))
-                return best;
-            if (nb < best)
-            {
-                best = nb;
-                r[0] = x[0];
-                r[1] = x[1];
-                r[2] = x[2];
-            }
-            // Converged: quadratic convergence makes a further step negligible.
-            if (largest(std::abs(d0), std::abs(d1), std::abs(d2)) <=
-                1e-13 * largest(x[0], x[1], x[2]))
-                return best;
-        }
-        return best;
-    }
 };
 
 // Roots of t^2 - b t + c = 0 with c = k - L^2 (eqs. 30, 31); a slightly negative discriminant
@@ -283,16 +204,6 @@ Eigen::Vector4d popeFromRays(const Eigen::Matrix3d& objectRays, const Eigen::Mat
     return pope[0] < 0 ? Eigen::Vector4d(-pope) : pope;
 }
 
-// The control points labelled so that side L2 = |31| is the longest: eq. 21 divides by L2^2
-// (K12, K32), and a short L2 makes its coefficients huge and cancel (a root pair 1.6e-4 apart was
-// lost with |31| = 0.04 |12|). The labelling does not change the solutions; perm[k] is the
-// caller's index of point k. u holds the unit rays in the same labelling.
-struct LabelledPoints
-{
-    Eigen::Matrix3d P, u;
-    int perm[3] = {0, 1, 2};
-};
-
 // False for input that makes no resection: non-finite values, a zero ray, coplanar rays (the
 // station in the plane of the control points), coincident or collinear control points.
 bool labelPoints(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
@@ -398,14 +309,49 @@ int distancesOfRoot(const CosineLaw& law, double n, double scale, double minDist
     return count;
 }
 
-// The kernel's state after the cosines and the quartic: the labelled input, eqs. 12-14, eq. 21.
-struct Problem
+}  // namespace
+
+// Newton on the square system (not least squares: the normal equations of levenbergMarquardt()
+// would square the conditioning near the danger cylinder), keeping the best iterate.
+double CosineLaw::polish(double* r) const
 {
-    LabelledPoints in;
-    CosineLaw law;
-    double scale = 0.0;  // sum of the squared sides
-    double N[5] = {};    // eq. 21
-};
+    double f[3];
+    residuals(r, f);
+    double best = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
+    double x[3] = {r[0], r[1], r[2]};
+    for (int it = 0; it < 12 && best > 0.0; ++it)
+    {
+        const double j00 = 2 * x[0] - D1 * x[1], j01 = 2 * x[1] - D1 * x[0];
+        const double j11 = 2 * x[1] - E1 * x[2], j12 = 2 * x[2] - E1 * x[1];
+        const double j20 = 2 * x[0] - F1 * x[2], j22 = 2 * x[2] - F1 * x[0];
+        // J = [j00 j01 0; 0 j11 j12; j20 0 j22]
+        const double det = j00 * (j11 * j22) - j01 * (-j12 * j20);
+        if (det == 0.0 || !std::isfinite(det))
+            return best;
+        const double inv = 1.0 / det;
+        const double d0 = (f[0] * (j11 * j22) - j01 * (f[1] * j22 - j12 * f[2])) * inv;
+        const double d1 = (j00 * (f[1] * j22 - j12 * f[2]) - f[0] * (-j12 * j20)) * inv;
+        const double d2 = (j00 * (j11 * f[2]) - j01 * (-f[1] * j20) + f[0] * (-j11 * j20)) * inv;
+        x[0] -= d0;
+        x[1] -= d1;
+        x[2] -= d2;
+        residuals(x, f);
+        const double nb = largest(std::abs(f[0]), std::abs(f[1]), std::abs(f[2]));
+        if (!std::isfinite(nb))
+            return best;
+        if (nb < best)
+        {
+            best = nb;
+            r[0] = x[0];
+            r[1] = x[1];
+            r[2] = x[2];
+        }
+        // Converged: quadratic convergence makes a further step negligible.
+        if (largest(std::abs(d0), std::abs(d1), std::abs(d2)) <= 1e-13 * largest(x[0], x[1], x[2]))
+            return best;
+    }
+    return best;
+}
 
 bool setUp(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings, Problem& p)
 {
@@ -429,9 +375,9 @@ P3PSolution makeSolution(const Problem& p, const double* r)
 
 // The exact solutions (steps 3-6): real roots of eq. 21, distances of eqs. 28-31 polished on
 // eqs. 12-14, duplicates merged, pose by triad alignment. Returns the number appended.
-int appendExactSolutions(const Problem& p, const TriadAlignment& triad,
-                         std::vector<P3PSolution>& solutions)
+int appendExactSolutions(const Problem& p, std::vector<P3PSolution>& solutions)
 {
+    const TriadAlignment triad(p.in.P);
     double roots[4];
     const int nroots = positiveQuarticRoots(p.N, roots);  // eq. 27 for n > 0
     Distances found[8];
@@ -455,198 +401,15 @@ int appendExactSolutions(const Problem& p, const TriadAlignment& triad,
     return static_cast<int>(solutions.size() - first);
 }
 
-// Starting distances of a near-root n: R1 and R3 by eqs. 28-29, R2 by eq. 30 (its discriminant
-// clamped at zero: the near-root satisfies eqs. 12-14 only approximately), the candidate that
-// fits eq. 13 better. False when eq. 28 has no real R1.
-bool startingDistances(const CosineLaw& law, double n, double* r)
-{
-    const double den = n * n - law.F1 * n + 1.0;
-    if (!(den > 0.0))
-        return false;
-    r[0] = std::sqrt(law.L2s / den);  // eq. 28
-    r[2] = n * r[0];                  // eq. 29
-    const double b = law.D1 * r[0], disc = std::max(0.0, b * b - 4.0 * (r[0] * r[0] - law.L3s));
-    const double t[2] = {0.5 * (b + std::sqrt(disc)), 0.5 * (b - std::sqrt(disc))};  // eq. 30
-    double fit[2];
-    for (int i = 0; i < 2; ++i)
-        fit[i] = std::abs(t[i] * (t[i] - law.E1 * r[2]) + r[2] * r[2] - law.L1s);  // eq. 13
-    r[1] = fit[0] <= fit[1] ? t[0] : t[1];
-    return r[1] > 0.0;
-}
-
-// Lower estimate of the ray misfit of distances r: a change d of the angle between rays i and j
-// changes eq. 12 (13, 14) by about 2 sin(theta) R_i R_j d, so |f| / (2 R_i R_j) bounds the angle
-// error of the pair from below, up to the factor sin(theta) <= 1 and a factor 2 over one ray.
-double misfitEstimate(const double* r, const double* f)
-{
-    return 0.5 * largest(std::abs(f[0]) / (r[0] * r[1]), std::abs(f[1]) / (r[1] * r[2]),
-                         std::abs(f[2]) / (r[2] * r[0]));
-}
-
-// Least squares on eqs. 12-14 by Levenberg-Marquardt (the minimum has a nonzero residual and a
-// singular Jacobian, where plain Newton diverges): steps solve (J^T J + lambda diag(J^T J)) d =
-// J^T f, kept only if they lower the sum of squares; stops when a step gains less than 1e-10 of
-// the cost, or gives up after 4 steps whose misfit estimate still exceeds 4 maxRayError (most
-// complex pairs lie far from the real axis). Returns false then, or if a distance turns
-// non-positive.
-bool leastSquaresDistances(const CosineLaw& law, double maxRayError, double* r)
-{
-    double f[3], cost;
-    law.residuals(r, f);
-    cost = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
-    double lambda = 1e-3;
-    for (int it = 0; it < 100 && cost > 0.0; ++it)
-    {
-        if (it >= 4 && !(misfitEstimate(r, f) <= 4.0 * maxRayError))
-            return false;
-        double j[6];
-        law.jacobian(r, j);
-        Eigen::Matrix3d J;
-        J << j[0], j[1], 0, 0, j[2], j[3], j[4], 0, j[5];
-        const Eigen::Vector3d g = J.transpose() * Eigen::Vector3d(f[0], f[1], f[2]);
-        Eigen::Matrix3d A = J.transpose() * J;
-        A.diagonal() *= 1.0 + lambda;
-        // A is symmetric positive definite (lambda > 0): its adjugate solves the 3x3 system.
-        const Eigen::Vector3d c0 = A.col(1).cross(A.col(2)), c1 = A.col(2).cross(A.col(0)),
-                              c2 = A.col(0).cross(A.col(1));
-        const double det = A.col(0).dot(c0);
-        if (!(det > 0.0) || !std::isfinite(det))
-            break;
-        const Eigen::Vector3d d = Eigen::Vector3d(c0.dot(g), c1.dot(g), c2.dot(g)) / det;
-        const double x[3] = {r[0] - d[0], r[1] - d[1], r[2] - d[2]};
-        double fx[3];
-        law.residuals(x, fx);
-        const double cx = fx[0] * fx[0] + fx[1] * fx[1] + fx[2] * fx[2];
-        if (!(cx < cost))
-        {
-            lambda *= 10.0;
-            if (lambda > 1e12)
-                break;
-            continue;
-        }
-        const bool converged = cost - cx <= 1e-10 * cost;
-        std::copy(x, x + 3, r);
-        std::copy(fx, fx + 3, f);
-        cost = cx;
-        lambda = std::max(1e-12, 0.1 * lambda);
-        if (converged)
-            break;
-    }
-    return r[0] > 0.0 && r[1] > 0.0 && r[2] > 0.0 && misfitEstimate(r, f) <= 4.0 * maxRayError;
-}
-
-// Pose of inconsistent distances (Kabsch): the rotation and station that bring the control points
-// P_k closest, in least squares, to the camera-frame points r_k u_k; its rayError is the largest
-// angle between u_k and R (P_k - S). False when a point lies behind the camera.
-bool procrustesPose(const Eigen::Matrix3d& P, const Eigen::Matrix3d& u, const double* r,
-                    P3PSolution& sol)
-{
-    Eigen::Matrix3d Y;
-    for (int k = 0; k < 3; ++k)
-        Y.col(k) = r[k] * u.col(k);
-    const Eigen::Vector3d pc = P.rowwise().mean(), yc = Y.rowwise().mean();
-    const Eigen::Matrix3d H = (P.colwise() - pc) * (Y.colwise() - yc).transpose();
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
-    sol.R = svd.matrixV() * D * svd.matrixU().transpose();
-    sol.station = pc - sol.R.transpose() * yc;
-    sol.rayError = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-        const Eigen::Vector3d v = sol.R * (P.col(k) - sol.station);
-        if (!(v.dot(u.col(k)) > 0.0))
-            return false;
-        sol.rayError =
-            std::max(sol.rayError, std::atan2(v.cross(u.col(k)).norm(), v.dot(u.col(k))));
-    }
-    return std::isfinite(sol.rayError);
-}
-
-// Tries the approximate solution of the distances r: its Kabsch pose, kept when every point lies
-// in front, its rayError is at most maxRayError and it is no copy of a solution from first on (of
-// two approximate copies the better fit stays; an exact one always wins).
-void appendApproximate(const Problem& p, const double* r, double maxRayError, size_t first,
-                       std::vector<P3PSolution>& solutions)
-{
-    P3PSolution sol = makeSolution(p, r);
-    sol.approximate = true;
-    // Two starts near one double root reach the same least-squares minimum only up to the slow
-    // convergence there (J singular): closer than 1e-3 of the scene size, they are one solution.
-    const double copy = 1e-3 * std::sqrt(p.scale);
-    size_t same = solutions.size();
-    for (size_t i = first; i < solutions.size() && same == solutions.size(); ++i)
-        if ((solutions[i].distances - sol.distances).cwiseAbs().maxCoeff() <= copy)
-            same = i;
-    if (same != solutions.size() && !solutions[same].approximate)
-        return;
-    if (!procrustesPose(p.in.P, p.in.u, r, sol) || !(sol.rayError <= maxRayError))
-        return;
-    if (same == solutions.size())
-        solutions.push_back(sol);
-    else if (sol.rayError < solutions[same].rayError)
-        solutions[same] = sol;
-}
-
-// Approximate solutions of the near-roots (solveP3PZengWangApproximate()), appended after the
-// exact ones, which start at solutions[first].
-void appendApproximateSolutions(const Problem& p, double maxRayError, size_t first,
-                                std::vector<P3PSolution>& solutions)
-{
-    double nearRoots[4];
-    const int nnear = positiveQuarticNearRoots(p.N, nearRoots);
-    for (int k = 0; k < nnear; ++k)
-    {
-        // Two candidates per near-root: the least-squares minimum of eqs. 12-14 and the starting
-        // distances themselves (eqs. 28-30 at the near-root). The minimum is the better fit of the
-        // equations, but it lies on the side of the nearest real root that the noise pushed it
-        // to, or is that root (then a copy of an exact solution, not kept); the start is a guess
-        // between the pair's two merged solutions and is often closer to the noise-free pose.
-        // General, 1 px, 10^5 instances: 96.614 % found with the minimum only, 96.767 % with both.
-        double start[3];
-        if (!startingDistances(p.law, nearRoots[k], start))
-            continue;
-        double r[3] = {start[0], start[1], start[2]};
-        if (leastSquaresDistances(p.law, maxRayError, r))
-            appendApproximate(p, r, maxRayError, first, solutions);
-        appendApproximate(p, start, maxRayError, first, solutions);
-    }
-    // At most four solutions: drop the approximate ones with the largest rayError first.
-    while (solutions.size() - first > 4)
-    {
-        size_t worst = solutions.size();
-        for (size_t i = first; i < solutions.size(); ++i)
-            if (solutions[i].approximate &&
-                (worst == solutions.size() || solutions[i].rayError > solutions[worst].rayError))
-                worst = i;
-        if (worst == solutions.size())
-            break;
-        solutions.erase(solutions.begin() + static_cast<std::ptrdiff_t>(worst));
-    }
-}
-
-}  // namespace
+}  // namespace zengwang
 
 int solveP3PZengWang(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
                      std::vector<P3PSolution>& solutions)
 {
-    Problem p;
-    if (!setUp(objectPoints, bearings, p))
+    zengwang::Problem p;
+    if (!zengwang::setUp(objectPoints, bearings, p))
         return 0;
-    return appendExactSolutions(p, TriadAlignment(p.in.P), solutions);
-}
-
-int solveP3PZengWangApproximate(const Eigen::Matrix3d& objectPoints,
-                                const Eigen::Matrix3d& bearings, double maxRayError,
-                                std::vector<P3PSolution>& solutions)
-{
-    Problem p;
-    if (!setUp(objectPoints, bearings, p))
-        return 0;
-    const size_t first = solutions.size();
-    appendExactSolutions(p, TriadAlignment(p.in.P), solutions);
-    appendApproximateSolutions(p, maxRayError, first, solutions);
-    return static_cast<int>(solutions.size() - first);
+    return zengwang::appendExactSolutions(p, solutions);
 }
 
 Eigen::Vector4d popeParameters(const Eigen::Matrix3d& objectPoints, const Eigen::Matrix3d& bearings,
@@ -661,7 +424,7 @@ Eigen::Vector4d popeParameters(const Eigen::Matrix3d& objectPoints, const Eigen:
         objectVectors.col(c) = objectPoints.col(c) - solution.station;
         imageVectors.col(c) = solution.distances[c] * bearings.col(c).normalized();
     }
-    return popeFromRays(objectVectors, imageVectors);
+    return zengwang::popeFromRays(objectVectors, imageVectors);
 }
 
 }  // namespace core

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <vector>
 
+#include "least_squares.hpp"
 #include "p3p_core.hpp"
 
 namespace cv {
@@ -96,17 +97,29 @@ struct CosineLaw4
         return f / (2.0 * D[i] * D[j] * s[i][j]);
     }
 
-    // Sum of squared residuals of the pairs (i, j), i < j, that involve a point of `mask`.
-    double cost(const double* D, unsigned mask = 0xF) const
+    // Sum of squared residuals of the six pairs (i, j), i < j.
+    double cost(const double* D) const
     {
         double sum = 0.0;
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j)
-                if ((mask >> i & 1u) || (mask >> j & 1u))
-                {
-                    const double r = residual(D, i, j);
-                    sum += r * r;
-                }
+            {
+                const double r = residual(D, i, j);
+                sum += r * r;
+            }
+        return sum;
+    }
+
+    // Sum of squared residuals of the three pairs that involve point m.
+    double pointCost(const double* D, int m) const
+    {
+        double sum = 0.0;
+        for (int j = 0; j < 4; ++j)
+            if (j != m)
+            {
+                const double r = residual(D, std::min(m, j), std::max(m, j));
+                sum += r * r;
+            }
         return sum;
     }
 
@@ -127,7 +140,7 @@ struct CosineLaw4
                 if (!(cand > 0.0))
                     continue;
                 D[m] = cand;
-                const double k = cost(D, 1u << m);
+                const double k = pointCost(D, m);
                 if (k < best)
                 {
                     best = k;
@@ -151,94 +164,112 @@ struct CosineLaw4
         ji = (2.0 * D[i] - 2.0 * D[j] * c[i][j] - f / D[i]) / den;
         jj = (2.0 * D[j] - 2.0 * D[i] * c[i][j] - f / D[j]) / den;
     }
+};
 
-    // Gauss-Newton on the residuals of the pairs touching `free` (one bit: that distance alone;
-    // 0xF: all four); a step is kept only if it lowers the cost (halved up to 8 times). Returns
-    // the final full cost.
-    double refine(double* D, unsigned free) const
+// The six equations in the four distances, a problem of gaussNewton(); distances must stay
+// positive.
+struct AllDistancesProblem : VectorProblem<4>
+{
+    const CosineLaw4& law;
+
+    explicit AllDistancesProblem(const CosineLaw4& l) : law(l) {}
+
+    double cost(const Eigen::Vector4d& D) const
     {
-        const bool all = free == 0xFu;
-        int single = 0;
-        while (!all && !(free >> single & 1u))
-            ++single;
-        double cur = cost(D, free);
-        for (int it = 0; it < 20 && cur > 0.0; ++it)
-        {
-            double step[4] = {0, 0, 0, 0};
-            if (all)
+        return (D.array() > 0.0).all() ? law.cost(D.data()) : HUGE_VAL;
+    }
+
+    double normalEquations(const Eigen::Vector4d& D, Eigen::Matrix4d& N, Eigen::Vector4d& g) const
+    {
+        N.setZero();
+        g.setZero();
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j)
             {
-                Eigen::Matrix4d N = Eigen::Matrix4d::Zero();
-                Eigen::Vector4d g = Eigen::Vector4d::Zero();
-                for (int i = 0; i < 4; ++i)
-                    for (int j = i + 1; j < 4; ++j)
-                    {
-                        double r, ji, jj;
-                        linearise(D, i, j, r, ji, jj);
-                        N(i, i) += ji * ji;
-                        N(j, j) += jj * jj;
-                        N(i, j) += ji * jj;
-                        N(j, i) += ji * jj;
-                        g[i] += ji * r;
-                        g[j] += jj * r;
-                    }
-                const Eigen::LLT<Eigen::Matrix4d> llt(N);
-                if (llt.info() != Eigen::Success)
-                    break;
-                const Eigen::Vector4d d = llt.solve(-g);
-                if (!d.allFinite())
-                    break;
-                for (int k = 0; k < 4; ++k)
-                    step[k] = d[k];
+                double r, ji, jj;
+                law.linearise(D.data(), i, j, r, ji, jj);
+                N(i, i) += ji * ji;
+                N(j, j) += jj * jj;
+                N(i, j) += ji * jj;
+                N(j, i) += ji * jj;
+                g[i] += ji * r;
+                g[j] += jj * r;
             }
-            else
-            {
-                double h = 0.0, g = 0.0;
-                for (int j = 0; j < 4; ++j)
-                {
-                    if (j == single)
-                        continue;
-                    double r, jm, jo;
-                    linearise(D, single, j, r, jm, jo);
-                    h += jm * jm;
-                    g += jm * r;
-                }
-                if (!(h > 0.0))
-                    break;
-                step[single] = -g / h;
-            }
-            double trial[4];
-            double lambda = 1.0, next = HUGE_VAL;
-            for (int halving = 0; halving < 8; ++halving, lambda *= 0.5)
-            {
-                bool positive = true;
-                for (int k = 0; k < 4; ++k)
-                {
-                    trial[k] = D[k] + lambda * step[k];
-                    positive = positive && trial[k] > 0.0;
-                }
-                next = positive ? cost(trial, free) : HUGE_VAL;
-                if (next < cur)
-                    break;
-            }
-            if (!(next < cur))
-                break;
-            double maxStep = 0.0, maxD = 0.0;
-            for (int k = 0; k < 4; ++k)
-            {
-                maxStep = std::max(maxStep, std::abs(trial[k] - D[k]));
-                maxD = std::max(maxD, trial[k]);
-                D[k] = trial[k];
-            }
-            const double decrease = cur - next;
-            cur = next;
-            // Converged: a step below 1e-12 of the distances, or a cost that stopped falling
-            // (Gauss-Newton on a nonzero residual converges linearly; the rest is rounding).
-            if (maxStep <= 1e-12 * maxD || decrease <= 1e-10 * next)
-                break;
-        }
-        return cost(D);
+        return law.cost(D.data());
     }
 };
+
+// The three equations of point m in its distance alone (the other three held), a problem of
+// gaussNewton().
+struct OneDistanceProblem : VectorProblem<1>
+{
+    const CosineLaw4& law;
+    int m;
+    double D[4];
+
+    OneDistanceProblem(const CosineLaw4& l, const double* distances, int point) : law(l), m(point)
+    {
+        std::copy(distances, distances + 4, D);
+    }
+
+    double cost(const Eigen::Matrix<double, 1, 1>& Dm) const
+    {
+        double trial[4] = {D[0], D[1], D[2], D[3]};
+        trial[m] = Dm[0];
+        const bool positive = trial[0] > 0.0 && trial[1] > 0.0 && trial[2] > 0.0 && trial[3] > 0.0;
+        return positive ? law.pointCost(trial, m) : HUGE_VAL;
+    }
+
+    double normalEquations(const Eigen::Matrix<double, 1, 1>& Dm, Eigen::Matrix<double, 1, 1>& h,
+                           Eigen::Matrix<double, 1, 1>& g) const
+    {
+        double at[4] = {D[0], D[1], D[2], D[3]};
+        at[m] = Dm[0];
+        h.setZero();
+        g.setZero();
+        for (int j = 0; j < 4; ++j)
+        {
+            if (j == m)
+                continue;
+            double r, jm, jo;
+            law.linearise(at, m, j, r, jm, jo);
+            h[0] += jm * jm;
+            g[0] += jm * r;
+        }
+        return law.pointCost(at, m);
+    }
+};
+
+// Gauss-Newton with step halving on the cosine law (GaussNewtonOptions' defaults): a step is kept
+// only if it lowers the cost (halved up to 8 times); converged at a step below 1e-12 of the
+// distances or a cost that stopped falling (relative decrease 1e-10).
+
+// Refines the distance to point m alone, on its three equations.
+void refineDistance(const CosineLaw4& law, double* D, int m)
+{
+    const OneDistanceProblem problem(law, D, m);
+    Eigen::Matrix<double, 1, 1> Dm(D[m]);
+    gaussNewton<1>(problem, Dm, GaussNewtonOptions());
+    D[m] = Dm[0];
+}
+
+// Refines all four distances on the six equations; returns the final cost.
+double refineAllDistances(const CosineLaw4& law, double* D)
+{
+    Eigen::Vector4d x(D[0], D[1], D[2], D[3]);
+    gaussNewton<4>(AllDistancesProblem(law), x, GaussNewtonOptions());
+    std::copy(x.data(), x.data() + 4, D);
+    return law.cost(D);
+}
+
+// The indices of the three points other than m, in increasing order.
+void tripleWithout(int m, int* idx)
+{
+    int n = 0;
+    for (int k = 0; k < 4; ++k)
+        if (k != m)
+            idx[n++] = k;
+}
 
 }  // namespace
 
@@ -298,6 +329,114 @@ bool barycentricCoordinates(const Matrix34d& B, const Eigen::Vector3d& P, Eigen:
 
 // ---- step one of Box 3.1 ------------------------------------------------------------------------
 
+namespace {
+
+// The control points and rays of the triple without point m, as the P3P kernel takes them.
+void tripleOf(const Matrix34d& Xr, const Matrix34d& u, int m, int* idx, Eigen::Matrix3d& P,
+              Eigen::Matrix3d& b)
+{
+    tripleWithout(m, idx);
+    for (int k = 0; k < 3; ++k)
+    {
+        P.col(k) = Xr.col(idx[k]);
+        b.col(k) = u.col(idx[k]);
+    }
+}
+
+// Box 3.1, step one, literally: (i) the perspective centre by the resection of points 1-3
+// (Grunert's distances, then the station), the fourth point choosing among the solutions by its
+// ray; (ii) the distances to all four points from the centre (eq. 2.8). Returns the cosine-law
+// cost of the chosen distances, HUGE_VAL when there is no solution.
+double paperDistances(const Matrix34d& Xr, const Matrix34d& u, const CosineLaw4& law,
+                      std::vector<P3PSolution>& solutions, double* best)
+{
+    int idx[3];
+    Eigen::Matrix3d P, b;
+    tripleOf(Xr, u, 3, idx, P, b);
+    solveP3PZengWang(P, b, solutions);
+    double bestAngle = HUGE_VAL;
+    for (const P3PSolution& sol : solutions)
+    {
+        const Eigen::Vector3d ray4 = sol.R * (Xr.col(3) - sol.station);
+        const double angle = std::atan2(ray4.cross(u.col(3)).norm(), ray4.dot(u.col(3)));
+        if (angle < bestAngle)
+        {
+            bestAngle = angle;
+            for (int k = 0; k < 4; ++k)
+                best[k] = (Xr.col(k) - sol.station).norm();
+        }
+    }
+    return bestAngle < HUGE_VAL ? law.cost(best) : HUGE_VAL;
+}
+
+// Distances of one P3P start: the triple's from the kernel, the fourth completed by its own
+// cosine-law equations and refined alone.
+struct DistanceCandidate
+{
+    double d[4];
+    double cost;
+};
+
+// Grunert on each triple, every solution completed by the left-out point (at most 16 candidates).
+int tripleCandidates(const Matrix34d& Xr, const Matrix34d& u, const CosineLaw4& law,
+                     std::vector<P3PSolution>& solutions, DistanceCandidate* cand)
+{
+    int ncand = 0;
+    for (int m = 3; m >= 0; --m)  // the point left out: triple 1-3 first
+    {
+        int idx[3];
+        Eigen::Matrix3d P, b;
+        tripleOf(Xr, u, m, idx, P, b);
+        solutions.clear();
+        solveP3PZengWang(P, b, solutions);
+        for (const P3PSolution& sol : solutions)
+        {
+            if (ncand == 16)
+                break;
+            // The distances of the triple are Grunert's unknowns (the station is only a
+            // vehicle: its side of the triangle does not change them).
+            DistanceCandidate& c = cand[ncand];
+            for (int k = 0; k < 3; ++k)
+                c.d[idx[k]] = (P.col(k) - sol.station).norm();
+            if (!(law.complete(c.d, m) < HUGE_VAL))
+                continue;
+            refineDistance(law, c.d, m);
+            c.cost = law.cost(c.d);
+            ++ncand;
+        }
+    }
+    return ncand;
+}
+
+// Grunert on each triple; the fourth distance from its own cosine-law equations (frame-free, so
+// reversed or mirrored rays give the same answer), then Gauss-Newton on all six for the candidates
+// whose completed cost is within 100x of the smallest (a wrong root is orders of magnitude off;
+// two close ones, near the critical curve, are both refined). Returns the smallest cost.
+double refinedDistances(const Matrix34d& Xr, const Matrix34d& u, const CosineLaw4& law,
+                        std::vector<P3PSolution>& solutions, double* best)
+{
+    DistanceCandidate cand[16];
+    const int ncand = tripleCandidates(Xr, u, law, solutions, cand);
+    double minCost = HUGE_VAL;
+    for (int i = 0; i < ncand; ++i)
+        minCost = std::min(minCost, cand[i].cost);
+    double bestCost = HUGE_VAL;
+    for (int i = 0; i < ncand; ++i)
+    {
+        if (!(cand[i].cost <= 100.0 * minCost + 1e-300))
+            continue;
+        const double cost = refineAllDistances(law, cand[i].d);
+        if (cost < bestCost)
+        {
+            bestCost = cost;
+            std::copy(cand[i].d, cand[i].d + 4, best);
+        }
+    }
+    return bestCost;
+}
+
+}  // namespace
+
 bool knownPointDistances(const Matrix34d& X, const Matrix34d& rays, bool refine, Eigen::Vector4d& D,
                          double* rms)
 {
@@ -314,94 +453,11 @@ bool knownPointDistances(const Matrix34d& X, const Matrix34d& rays, bool refine,
     // Reduced to the centroid: D_j = |X_j - centre| of a UTM-sized X would lose digits.
     const Matrix34d Xr = X.colwise() - X.rowwise().mean();
     const CosineLaw4 law(Xr, u);
-    double bestCost = HUGE_VAL;
     double best[4] = {0, 0, 0, 0};
     std::vector<P3PSolution> solutions;  // at most four per triple; reserved once
     solutions.reserve(4);
-    if (!refine)
-    {
-        // Box 3.1, step one, literally: (i) the perspective centre by the resection of points
-        // 1-3 (Grunert's distances, then the station), the fourth point choosing among the
-        // solutions by its ray; (ii) the distances to all four points from the centre (eq. 2.8).
-        Eigen::Matrix3d P, b;
-        for (int k = 0; k < 3; ++k)
-        {
-            P.col(k) = Xr.col(k);
-            b.col(k) = u.col(k);
-        }
-        solveP3PZengWang(P, b, solutions);
-        for (const P3PSolution& sol : solutions)
-        {
-            const Eigen::Vector3d ray4 = sol.R * (Xr.col(3) - sol.station);
-            const double angle = std::atan2(ray4.cross(u.col(3)).norm(), ray4.dot(u.col(3)));
-            if (angle < bestCost)
-            {
-                bestCost = angle;
-                for (int k = 0; k < 4; ++k)
-                    best[k] = (Xr.col(k) - sol.station).norm();
-            }
-        }
-        if (bestCost < HUGE_VAL)
-            bestCost = law.cost(best);
-    }
-    else
-    {
-        // Grunert on each triple; the fourth distance from its own cosine-law equations (frame-free,
-        // so reversed or mirrored rays give the same answer), then Gauss-Newton on all six for the
-        // candidates whose completed cost is within 100x of the smallest (a wrong root is orders
-        // of magnitude off; two close ones, near the critical curve, are both refined).
-        struct Candidate
-        {
-            double d[4];
-            double cost;
-        };
-        Candidate cand[16];
-        int ncand = 0;
-        for (int m = 3; m >= 0; --m)  // the point left out: triple 1-3 first
-        {
-            int idx[3], n = 0;
-            for (int k = 0; k < 4; ++k)
-                if (k != m)
-                    idx[n++] = k;
-            Eigen::Matrix3d P, b;
-            for (int k = 0; k < 3; ++k)
-            {
-                P.col(k) = Xr.col(idx[k]);
-                b.col(k) = u.col(idx[k]);
-            }
-            solutions.clear();
-            solveP3PZengWang(P, b, solutions);
-            for (const P3PSolution& sol : solutions)
-            {
-                if (ncand == 16)
-                    break;
-                // The distances of the triple are Grunert's unknowns (the station is only a
-                // vehicle: its side of the triangle does not change them).
-                Candidate& c = cand[ncand];
-                for (int k = 0; k < 3; ++k)
-                    c.d[idx[k]] = (P.col(k) - sol.station).norm();
-                if (!(law.complete(c.d, m) < HUGE_VAL))
-                    continue;
-                law.refine(c.d, 1u << m);
-                c.cost = law.cost(c.d);
-                ++ncand;
-            }
-        }
-        double minCost = HUGE_VAL;
-        for (int i = 0; i < ncand; ++i)
-            minCost = std::min(minCost, cand[i].cost);
-        for (int i = 0; i < ncand; ++i)
-        {
-            if (!(cand[i].cost <= 100.0 * minCost + 1e-300))
-                continue;
-            const double cost = law.refine(cand[i].d, 0xFu);
-            if (cost < bestCost)
-            {
-                bestCost = cost;
-                std::copy(cand[i].d, cand[i].d + 4, best);
-            }
-        }
-    }
+    const double bestCost = refine ? refinedDistances(Xr, u, law, solutions, best)
+                                   : paperDistances(Xr, u, law, solutions, best);
     if (!(bestCost < HUGE_VAL))
         return false;
     D = Eigen::Vector4d(best[0], best[1], best[2], best[3]);
@@ -411,6 +467,64 @@ bool knownPointDistances(const Matrix34d& X, const Matrix34d& rays, bool refine,
 }
 
 // ---- Boxes 2.3-2.5: the intersection ------------------------------------------------------------
+
+namespace {
+
+// Camera-frame known points s_j (x_j, y_j, -f) = D_j u_j of one station (eqs. 2.3, 2.8); false
+// for a zero ray.
+bool stationPoints(const Matrix34d& rays, const Eigen::Vector4d& d, Matrix34d& Q)
+{
+    for (int k = 0; k < 4; ++k)
+    {
+        const double n = rays.col(k).norm();
+        if (!(n > 0.0))
+            return false;
+        Q.col(k) = rays.col(k) * (d[k] / n);
+    }
+    return true;
+}
+
+// The largest triangle of the known points (its indices in tri, increasing); returns twice its
+// area.
+double largestTriangle(const Matrix34d& X, int* tri)
+{
+    double bestArea = 0.0;
+    for (int m = 3; m >= 0; --m)
+    {
+        int idx[3];
+        tripleWithout(m, idx);
+        const double area =
+            (X.col(idx[1]) - X.col(idx[0])).cross(X.col(idx[2]) - X.col(idx[0])).norm();
+        if (area > bestArea)
+        {
+            bestArea = area;
+            std::copy(idx, idx + 3, tri);
+        }
+    }
+    return bestArea;
+}
+
+// The triangle tri of P and a virtual fourth point V4 = V1 + sqrt|n| n / |n|,
+// n = (V2 - V1) x (V3 - V1): built the same way in the object and in both station frames, a rigid
+// motion maps it to itself, and its tetrahedron has the height sqrt(2 area), whatever the fourth
+// known point does (coplanar included).
+Matrix34d virtualBasis(const Matrix34d& P, const int* tri)
+{
+    Matrix34d V;
+    for (int k = 0; k < 3; ++k)
+        V.col(k) = P.col(tri[k]);
+    const Eigen::Vector3d n = (V.col(1) - V.col(0)).cross(V.col(2) - V.col(0));
+    V.col(3) = V.col(0) + n * (1.0 / std::sqrt(n.norm()));
+    return V;
+}
+
+}  // namespace
+
+TwinStatus TwinIntersector::flatStatus() const
+{
+    return method_ == TwinMethod::VirtualBasis ? TwinStatus::Collinear
+                                               : TwinStatus::FlatTetrahedron;
+}
 
 TwinStatus TwinIntersector::init(const Matrix34d& X, const Matrix34d& rl, const Eigen::Vector4d& dl,
                                  const Matrix34d& rr, const Eigen::Vector4d& dr, TwinMethod method,
@@ -422,16 +536,9 @@ TwinStatus TwinIntersector::init(const Matrix34d& X, const Matrix34d& rl, const 
         return TwinStatus::NotFinite;
     if (!(dl.minCoeff() > 0.0) || !(dr.minCoeff() > 0.0))
         return TwinStatus::BadDistances;
-    // Camera-frame known points s_j (x_j, y_j, -f) = D_j u_j (eqs. 2.3, 2.8).
     Matrix34d Ql, Qr;
-    for (int k = 0; k < 4; ++k)
-    {
-        const double nl = rl.col(k).norm(), nr = rr.col(k).norm();
-        if (!(nl > 0.0) || !(nr > 0.0))
-            return TwinStatus::NotFinite;
-        Ql.col(k) = rl.col(k) * (dl[k] / nl);
-        Qr.col(k) = rr.col(k) * (dr[k] / nr);
-    }
+    if (!stationPoints(rl, dl, Ql) || !stationPoints(rr, dr, Qr))
+        return TwinStatus::NotFinite;
 
     Matrix34d Bo = X, Bl = Ql, Br = Qr;
     const Eigen::Vector3d xc = X.rowwise().mean();
@@ -440,73 +547,41 @@ TwinStatus TwinIntersector::init(const Matrix34d& X, const Matrix34d& rl, const 
         scale = std::max(scale, (X.col(k) - xc).norm());
     if (!(scale > 0.0))
         return TwinStatus::Collinear;
+    tri_[0] = 0, tri_[1] = 1, tri_[2] = 2;
     if (method == TwinMethod::VirtualBasis)
     {
-        // The largest triangle of the known points (object space) and a virtual fourth point
-        // V4 = V1 + sqrt|n| n / |n|, n = (V2 - V1) x (V3 - V1), built the same way in the object
-        // and in both station frames: a rigid motion maps it to itself, and its tetrahedron has
-        // the height sqrt(2 area), whatever the fourth known point does (coplanar included).
-        double bestArea = 0.0;
-        for (int m = 3; m >= 0; --m)
-        {
-            int idx[3], n = 0;
-            for (int k = 0; k < 4; ++k)
-                if (k != m)
-                    idx[n++] = k;
-            const double area =
-                (X.col(idx[1]) - X.col(idx[0])).cross(X.col(idx[2]) - X.col(idx[0])).norm();
-            if (area > bestArea)
-            {
-                bestArea = area;
-                std::copy(idx, idx + 3, tri_);
-            }
-        }
-        if (!(bestArea > 1e-12 * scale * scale))
+        if (!(largestTriangle(X, tri_) > 1e-12 * scale * scale))
             return TwinStatus::Collinear;
-        auto virtualBasis = [&](const Matrix34d& P) {
-            Matrix34d V;
-            for (int k = 0; k < 3; ++k)
-                V.col(k) = P.col(tri_[k]);
-            const Eigen::Vector3d n = (V.col(1) - V.col(0)).cross(V.col(2) - V.col(0));
-            V.col(3) = V.col(0) + n * (1.0 / std::sqrt(n.norm()));
-            return V;
-        };
-        Bo = virtualBasis(X);
-        Bl = virtualBasis(Ql);
-        Br = virtualBasis(Qr);
-    }
-    else
-    {
-        tri_[0] = 0, tri_[1] = 1, tri_[2] = 2;
+        Bo = virtualBasis(X, tri_);
+        Bl = virtualBasis(Ql, tri_);
+        Br = virtualBasis(Qr, tri_);
     }
     shape_ = tetrahedronShape(Bo);
     // The paper's Delta of the known tetrahedron (eq. 1.12) vanishes for coplanar points: below
     // 1e-8 no digit of Lambda is left (eqs. 2.24-2.27 divide by it).
     if (!(shape_ >= 1e-8))
-        return method == TwinMethod::VirtualBasis ? TwinStatus::Collinear
-                                                  : TwinStatus::FlatTetrahedron;
+        return flatStatus();
 
     objectCentroid_ = Bo.rowwise().mean();
     objectReduced_ = Bo.colwise() - objectCentroid_;
-    Station* stations[2] = {&left_, &right_};
-    const Matrix34d* bases[2] = {&Bl, &Br};
-    for (int c = 0; c < 2; ++c)
-    {
-        Station& st = *stations[c];
-        if (!st.frame.build(*bases[c]))
-            return TwinStatus::NotFinite;
-        if (!(tetrahedronShape(*bases[c]) >= 1e-8) || st.frame.delta == 0.0)
-            return method == TwinMethod::VirtualBasis ? TwinStatus::Collinear
-                                                      : TwinStatus::FlatTetrahedron;
-        // Delta_i^c(s) = Delta_i at the perspective centre + s (g_i . w) (eqs. 2.11, 2.14).
-        st.a = st.frame.alpha - st.frame.g.transpose() * st.frame.centroid;
-        // X = sum Lambda_i X_i (eq. 1.5) with Lambda_i = Delta_i^c / Delta^c: X = o + M P, in
-        // object coordinates reduced to objectCentroid_.
-        st.M = objectReduced_ * st.frame.g.transpose() / st.frame.delta;
-        st.o = objectReduced_ * st.a / st.frame.delta;
-        if (!st.M.allFinite() || !st.o.allFinite())
-            return TwinStatus::NotFinite;
-    }
+    const TwinStatus left = setUpStation(Bl, left_);
+    return left != TwinStatus::Ok ? left : setUpStation(Br, right_);
+}
+
+TwinStatus TwinIntersector::setUpStation(const Matrix34d& basis, Station& st) const
+{
+    if (!st.frame.build(basis))
+        return TwinStatus::NotFinite;
+    if (!(tetrahedronShape(basis) >= 1e-8) || st.frame.delta == 0.0)
+        return flatStatus();
+    // Delta_i^c(s) = Delta_i at the perspective centre + s (g_i . w) (eqs. 2.11, 2.14).
+    st.a = st.frame.alpha - st.frame.g.transpose() * st.frame.centroid;
+    // X = sum Lambda_i X_i (eq. 1.5) with Lambda_i = Delta_i^c / Delta^c: X = o + M P, in object
+    // coordinates reduced to objectCentroid_.
+    st.M = objectReduced_ * st.frame.g.transpose() / st.frame.delta;
+    st.o = objectReduced_ * st.a / st.frame.delta;
+    if (!st.M.allFinite() || !st.o.allFinite())
+        return TwinStatus::NotFinite;
     return TwinStatus::Ok;
 }
 

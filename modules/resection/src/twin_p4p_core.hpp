@@ -138,6 +138,11 @@ private:
         Eigen::Vector3d o;  // the image of the perspective centre
     };
 
+    // The status of a flat basis: Collinear for the virtual basis, else FlatTetrahedron.
+    TwinStatus flatStatus() const;
+    // Fills one station from its basis tetrahedron (station frame), after objectReduced_.
+    TwinStatus setUpStation(const Matrix34d& basis, Station& st) const;
+
     TwinMethod method_ = TwinMethod::VirtualBasis;
     TwinWeighting weighting_ = TwinWeighting::Euclidean;
     Station left_, right_;

@@ -16,6 +16,7 @@
 #include "angles_core.hpp"
 #include "array_io.hpp"
 #include "block_procedure.hpp"
+#include "numerics.hpp"
 #include "opencv2/resection/angles.hpp"
 
 namespace cv {
@@ -94,7 +95,7 @@ void modelDatum(Model& m, const Vec2i& ref)
     const Pose& left = m.pose[ref[0]];
     const double base = (m.pose[ref[1]].C - left.C).norm();
     core::Similarity s;
-    s.R = Eigen::Vector3d(1, -1, -1).asDiagonal() * left.R;
+    s.R = core::photogrammetricFlip() * left.R;
     s.scale = 1.0 / base;
     s.t = -s.scale * (s.R * left.C);
     transformModel(m, s);
@@ -162,7 +163,7 @@ BlockImage imageResult(const Tracks& t, const std::vector<Camera>& cams, const S
     eigen2cv(m.pose[i].R, b.R);
     b.centre = Vec3d(m.pose[i].C.x(), m.pose[i].C.y(), m.pose[i].C.z());
     // M = R^T F: photogrammetric camera -> object rotation of 4.(3).
-    const Eigen::Matrix3d M = m.pose[i].R.transpose() * Eigen::Vector3d(1, -1, -1).asDiagonal();
+    const Eigen::Matrix3d M = m.pose[i].R.transpose() * core::photogrammetricFlip();
     Eigen::Vector3d a;
     b.angleOrder = core::rotationToAngles(M, a, angleOrder);
     b.angles = Vec3d(a.x(), a.y(), a.z());
@@ -201,20 +202,15 @@ void writePoints(const Tracks& t, const std::vector<Camera>& cams, const Setting
     detail::writeIndices(rays, nrays, "rays");
 }
 
-}  // namespace
-}  // namespace block
-
-int orientBlock(InputArray observations, const std::vector<BlockCamera>& cameras,
-                InputArray controlPoints, std::vector<BlockImage>& images, OutputArray pointIds,
-                OutputArray points, OutputArray rays, BlockReport& report,
-                const BlockOptions& options)
+// The argument checks of orientBlock() that need no reading of the arrays.
+void checkArguments(const std::vector<BlockCamera>& cameras, InputArray controlPoints,
+                    OutputArray pointIds, OutputArray points, OutputArray rays,
+                    const BlockOptions& options)
 {
-    const auto start = std::chrono::steady_clock::now();
     if (cameras.empty())
         CV_Error(Error::StsBadSize,
                  "orientBlock: cameras has 0 entries; 1 (shared) or one per "
                  "photograph expected");
-    const int n = cameras.size() == 1 ? -1 : (int)cameras.size();
     if (options.angleOrder < ANGLE_ORDER_ADAPTIVE ||
         options.angleOrder > ANGLE_ORDER_KAPPA_OMEGA_PHI)
         CV_Error(Error::StsBadArg,
@@ -227,30 +223,40 @@ int orientBlock(InputArray observations, const std::vector<BlockCamera>& cameras
     detail::checkFloatOutput(points, "points");
     detail::checkIndexOutput(pointIds, "pointIds");
     detail::checkIndexOutput(rays, "rays");
-    block::checkControlPoints(controlPoints);
-    // The number of photographs: one camera each, or (shared camera) the largest image index + 1.
-    int imageCount = n;
-    if (imageCount < 0)
-    {
-        Mat o = observations.getMat();
-        const Mat col = (o.channels() == 4 ? o.reshape(1, (int)o.total()) : o);
-        double hi = 0;
-        if (!col.empty() && col.cols >= 1)
-            minMaxLoc(col.col(0), nullptr, &hi);
-        imageCount = std::isfinite(hi) && hi >= 0 && hi < 1e6 ? (int)hi + 1 : 1;
-    }
-    const block::Tracks t = block::readTracks(observations, imageCount);
-    const std::vector<block::Camera> cams = block::readCameras(cameras, imageCount);
-    const block::Settings s = block::readSettings(options, cams);
-    report = BlockReport();
-    report.inlierThreshold = s.threshold;
-    block::Model m = block::startReference(t, cams, s, options.referencePair, report.referencePair);
+    checkControlPoints(controlPoints);
+}
+
+// The number of photographs: one camera each, or (shared camera) the largest image index + 1.
+int photographCount(InputArray observations, const std::vector<BlockCamera>& cameras)
+{
+    if (cameras.size() != 1)
+        return (int)cameras.size();
+    Mat o = observations.getMat();
+    const Mat col = (o.channels() == 4 ? o.reshape(1, (int)o.total()) : o);
+    double hi = 0;
+    if (!col.empty() && col.cols >= 1)
+        minMaxLoc(col.col(0), nullptr, &hi);
+    return std::isfinite(hi) && hi >= 0 && hi < 1e6 ? (int)hi + 1 : 1;
+}
+
+// The reference model of the pair report.referencePair, as the start of the block.
+Model startBlock(const Tracks& t, const std::vector<Camera>& cams, const Settings& s,
+                 const BlockOptions& options, BlockReport& report)
+{
+    Model m = startReference(t, cams, s, options.referencePair, report.referencePair);
     const Vec2i ref = report.referencePair;
     m.info[ref[0]].route = m.info[ref[1]].route = BLOCK_ROUTE_REFERENCE;
     m.info[ref[0]].partner = ref[1];
     m.info[ref[1]].partner = ref[0];
     report.order = {ref[0], ref[1]};
     report.connectionRms = {-1, -1};
+    return m;
+}
+
+// Connects the photographs one by one, in options.order or (empty) the best next first.
+void connectPhotographs(const Tracks& t, const std::vector<Camera>& cams, const Settings& s,
+                        const BlockOptions& options, int imageCount, Model& m, BlockReport& report)
+{
     for (size_t k = 0;; ++k)
     {
         int j;
@@ -266,26 +272,28 @@ int orientBlock(InputArray observations, const std::vector<BlockCamera>& cameras
             if (m.oriented[j])
                 continue;
         }
-        else if ((j = block::nextPhotograph(t, m, s)) < 0)
+        else if ((j = nextPhotograph(t, m, s)) < 0)
             break;
         double connection = -1;
-        if (block::addPhotograph(t, cams, s, m, j, connection))
+        if (addPhotograph(t, cams, s, m, j, connection))
         {
             report.order.push_back(j);
             report.connectionRms.push_back(connection);
         }
     }
-    block::refineBlock(t, cams, s, m, options.refinementRounds);
-    if (block::controlDatum(t, m, controlPoints, report))
-        report.datum = BLOCK_DATUM_CONTROL;
-    else
-        block::modelDatum(m, ref);
+}
+
+// The per-photograph results and the block's image RMS; returns the number oriented.
+int imageResults(const Tracks& t, const std::vector<Camera>& cams, const Settings& s,
+                 const Model& m, int imageCount, int angleOrder, std::vector<BlockImage>& images,
+                 BlockReport& report)
+{
     images.assign(imageCount, BlockImage());
     double sum = 0;
     int count = 0, oriented = 0;
     for (int i = 0; i < imageCount; ++i)
     {
-        images[i] = block::imageResult(t, cams, s, m, i, options.angleOrder, sum, count);
+        images[i] = imageResult(t, cams, s, m, i, angleOrder, sum, count);
         if (!images[i].oriented)
         {
             if (images[i].reason.empty())
@@ -298,6 +306,34 @@ int orientBlock(InputArray observations, const std::vector<BlockCamera>& cameras
         oriented += images[i].oriented;
     }
     report.imageRms = count > 0 ? std::sqrt(sum / count) : 0;
+    return oriented;
+}
+
+}  // namespace
+}  // namespace block
+
+int orientBlock(InputArray observations, const std::vector<BlockCamera>& cameras,
+                InputArray controlPoints, std::vector<BlockImage>& images, OutputArray pointIds,
+                OutputArray points, OutputArray rays, BlockReport& report,
+                const BlockOptions& options)
+{
+    const auto start = std::chrono::steady_clock::now();
+    block::checkArguments(cameras, controlPoints, pointIds, points, rays, options);
+    const int imageCount = block::photographCount(observations, cameras);
+    const block::Tracks t = block::readTracks(observations, imageCount);
+    const std::vector<block::Camera> cams = block::readCameras(cameras, imageCount);
+    const block::Settings s = block::readSettings(options, cams);
+    report = BlockReport();
+    report.inlierThreshold = s.threshold;
+    block::Model m = block::startBlock(t, cams, s, options, report);
+    block::connectPhotographs(t, cams, s, options, imageCount, m, report);
+    block::refineBlock(t, cams, s, m, options.refinementRounds);
+    if (block::controlDatum(t, m, controlPoints, report))
+        report.datum = BLOCK_DATUM_CONTROL;
+    else
+        block::modelDatum(m, report.referencePair);
+    const int oriented =
+        block::imageResults(t, cams, s, m, imageCount, options.angleOrder, images, report);
     block::writePoints(t, cams, s, m, pointIds, points, rays, report);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -43,6 +43,35 @@ void addCandidate(std::vector<Pose>& c, const Pose& p)
     c.push_back(p);
 }
 
+// Every relative orientation of the consensus set `inliers` of the pixels pa, pb as a candidate
+// (a failure leaves the RANSAC model alone).
+void addConsensusSolutions(const Mat& pa, const Mat& pb, const std::vector<int>& inliers,
+                           const Camera& ca, const Camera& cb, std::vector<Pose>& candidates)
+{
+    Mat qa((int)inliers.size(), 2, CV_64F), qb((int)inliers.size(), 2, CV_64F);
+    for (int k = 0; k < (int)inliers.size(); ++k)
+    {
+        pa.row(inliers[k]).copyTo(qa.row(k));
+        pb.row(inliers[k]).copyTo(qb.row(k));
+    }
+    std::vector<RelativeOrientation> sols;
+    try
+    {
+        relativeOrientation(qa, qb, ca.K, noArray(), cb.K, noArray(), sols);
+    }
+    catch (const cv::Exception&)
+    {
+        sols.clear();  // the RANSAC model stands alone
+    }
+    for (const RelativeOrientation& s : sols)
+    {
+        Matx33d Rs;
+        Vec3d ts;
+        relativeOrientationToRt(s, Rs, ts);
+        addCandidate(candidates, poseOfRt(Rs, ts));
+    }
+}
+
 }  // namespace
 
 bool orientPair(const Tracks& t, const std::vector<Camera>& cams, int a, int b,
@@ -91,30 +120,7 @@ bool orientPair(const Tracks& t, const std::vector<Camera>& cams, int a, int b,
     // A rank-deficient system (planar target) has several solutions of the same support: all of
     // them on the consensus set, for the block to decide.
     if (ro.rankDeficiency > 0 && (int)inl.size() >= 8)
-    {
-        Mat qa((int)inl.size(), 2, CV_64F), qb((int)inl.size(), 2, CV_64F);
-        for (int k = 0; k < (int)inl.size(); ++k)
-        {
-            pa.row(inl[k]).copyTo(qa.row(k));
-            pb.row(inl[k]).copyTo(qb.row(k));
-        }
-        std::vector<RelativeOrientation> sols;
-        try
-        {
-            relativeOrientation(qa, qb, cams[a].K, noArray(), cams[b].K, noArray(), sols);
-        }
-        catch (const cv::Exception&)
-        {
-            sols.clear();  // the RANSAC model stands alone
-        }
-        for (const RelativeOrientation& s : sols)
-        {
-            Matx33d Rs;
-            Vec3d ts;
-            relativeOrientationToRt(s, Rs, ts);
-            addCandidate(out.candidates, poseOfRt(Rs, ts));
-        }
-    }
+        addConsensusSolutions(pa, pb, inl, cams[a], cams[b], out.candidates);
     out.convergenceDeg = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / CV_PI;
     return true;
 }

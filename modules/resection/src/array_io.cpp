@@ -306,13 +306,18 @@ void checkControlPoints(const Vec3d* X, int count, const char* what)
         const Vec3d d = X[i] - centre;
         Y[i] = scale > 0.0 ? Vec3d(d[0] / scale, d[1] / scale, d[2] / scale) : Vec3d();
     }
+    checkDistinctPoints(Y, count, what, "control points");
+    if (!(norm((Y[1] - Y[0]).cross(Y[2] - Y[0])) > 1e-10))
+        CV_Error(Error::StsBadArg, format("%s: the three control points are collinear", what));
+}
+
+void checkDistinctPoints(const Vec3d* Y, int count, const char* what, const char* kind)
+{
     for (int i = 0; i < count; ++i)  // every pair: the fourth point too
         for (int j = i + 1; j < count; ++j)
             if (!(norm(Y[i] - Y[j]) > 1e-12))
                 CV_Error(Error::StsBadArg,
-                         format("%s: two control points coincide (points %d and %d)", what, i, j));
-    if (!(norm((Y[1] - Y[0]).cross(Y[2] - Y[0])) > 1e-10))
-        CV_Error(Error::StsBadArg, format("%s: the three control points are collinear", what));
+                         format("%s: two %s coincide (points %d and %d)", what, kind, i, j));
 }
 
 void checkRayTriple(const Vec3d* u, int count, const char* what)

@@ -70,6 +70,10 @@ Vec4d readPope(const Vec4d& pope, const char* name);
 //! collinear.
 void checkControlPoints(const Vec3d* X, int count, const char* what);
 
+//! Throws StsBadArg when two of the `count` points Y, given in their frame (pointFrame(): centred,
+//! unit scale), lie within 1e-12 of each other: "<what>: two <kind> coincide (points i and j)".
+void checkDistinctPoints(const Vec3d* Y, int count, const char* what, const char* kind);
+
 //! Centre (centroid) and scale (largest |X - centre|, > 0 unless all coincide) of points; the
 //! solvers work on (X - centre) / scale, so that any magnitude up to kMaxMagnitude behaves alike.
 void pointFrame(const double* X, int count, Vec3d& centre, double& scale);

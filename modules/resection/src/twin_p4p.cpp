@@ -48,11 +48,10 @@ KnownPoints readKnownPoints(InputArray knownPoints)
         k.scale = 1.0;  // all four coincide: rejected below
     for (int j = 0; j < 4; ++j)
         k.X.col(j) = (Eigen::Vector3d(p[3 * j], p[3 * j + 1], p[3 * j + 2]) - k.centre) / k.scale;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-            if (!((k.X.col(i) - k.X.col(j)).norm() > 1e-12))
-                CV_Error(Error::StsBadArg,
-                         format("knownPoints: points %d and %d coincide", i + 1, j + 1));
+    Vec3d Y[4];
+    for (int j = 0; j < 4; ++j)
+        Y[j] = Vec3d(k.X(0, j), k.X(1, j), k.X(2, j));
+    detail::checkDistinctPoints(Y, 4, "knownPoints", "known points");
     double area = 0.0;
     for (int m = 0; m < 4; ++m)
     {

@@ -115,7 +115,6 @@ bool refinePose(const Eigen::Vector3d* objectPoints, const Eigen::Vector2d* imag
     options.minDamping = 1e-9;
     options.maxDamping = 1e6;
     options.relativeDecrease = 1e-12;
-    options.relativeRidge = 1e-12;
     const LeastSquaresReport report = levenbergMarquardt<6>(problem, pose, options);
     return report.cost < report.initialCost;
 }

@@ -15,7 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <opencv2/core/eigen.hpp>
+
 #include "block_io_detail.hpp"
+#include "numerics.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
 #include "precomp.hpp"
@@ -67,9 +72,11 @@ Vec4d rotationToQuaternion(const Matx33d& R)
 
 void checkRotation(const Matx33d& R, const Ctx& c, const std::string& key)
 {
-    const double e = norm(R * R.t() - Matx33d::eye(), NORM_INF);
-    if (!(e <= kRotationTolerance) || !(std::abs(determinant(R) - 1.0) <= kRotationTolerance))
-        c.fail(key, format("is not a rotation (|R R^T - I| = %g, det R = %g)", e, determinant(R)));
+    Eigen::Matrix3d e;
+    cv2eigen(R, e);
+    if (!core::isRotationMatrix(e, kRotationTolerance))
+        c.fail(key, format("is not a rotation (|R R^T - I| = %g, det R = %g)",
+                           core::orthogonalityDefect(e), e.determinant()));
 }
 
 // Focal lengths in pixels of the approximations' camera (block.hpp: mm / mm, else pixels).

@@ -123,15 +123,28 @@ Eigen::Matrix3d anglesToRotation(const Eigen::Vector3d& a, int order)
 
 namespace {
 
-void checkOrder(int order, bool adaptiveAllowed, const char* fn)
+// An angle order for decomposing (ANGLE_ORDER_ADAPTIVE allowed) or composing (fixed orders only).
+void checkOrder(int order, int lowest, const char* fn)
 {
-    const int lowest = adaptiveAllowed ? ANGLE_ORDER_ADAPTIVE : ANGLE_ORDER_OMEGA_PHI_KAPPA;
+    const bool adaptiveAllowed = lowest == ANGLE_ORDER_ADAPTIVE;
     if (order < lowest || order > ANGLE_ORDER_KAPPA_OMEGA_PHI)
         CV_Error(Error::StsBadArg,
                  format("%s: order = %d is not %s (ANGLE_ORDER_OMEGA_PHI_KAPPA = 0, "
                         "ANGLE_ORDER_KAPPA_PHI_OMEGA = 1, ANGLE_ORDER_KAPPA_OMEGA_PHI = 2%s)",
                         fn, order, adaptiveAllowed ? "an AngleOrder" : "a fixed AngleOrder",
                         adaptiveAllowed ? ", ANGLE_ORDER_ADAPTIVE = -1" : ""));
+}
+
+//! The order of a decomposition: a fixed AngleOrder or ANGLE_ORDER_ADAPTIVE.
+void checkDecompositionOrder(int order, const char* fn)
+{
+    checkOrder(order, ANGLE_ORDER_ADAPTIVE, fn);
+}
+
+//! The order of a composition: a fixed AngleOrder.
+void checkFixedOrder(int order, const char* fn)
+{
+    checkOrder(order, ANGLE_ORDER_OMEGA_PHI_KAPPA, fn);
 }
 
 //! A 3x3 rotation matrix argument: layout, type, finiteness, orthonormality (tolerance 1e-6, as
@@ -197,20 +210,20 @@ Matx33d toMatx(const Eigen::Matrix3d& e)
 int rotationToAngles(InputArray M, Vec3d& angles, int order)
 {
     CV_INSTRUMENT_REGION();
-    checkOrder(order, true, "rotationToAngles");
+    checkDecompositionOrder(order, "rotationToAngles");
     return decompose(readRotation(M.getMat(), "rotationToAngles", "M"), angles, order);
 }
 
 Matx33d anglesToRotation(const Vec3d& angles, int order)
 {
-    checkOrder(order, false, "anglesToRotation");
+    checkFixedOrder(order, "anglesToRotation");
     return toMatx(core::anglesToRotation(readAngles(angles, "anglesToRotation"), order));
 }
 
 int rotationToAnglesCv(InputArray R, Vec3d& angles, int order)
 {
     CV_INSTRUMENT_REGION();
-    checkOrder(order, true, "rotationToAnglesCv");
+    checkDecompositionOrder(order, "rotationToAnglesCv");
     const Mat m = R.getMat();
     Eigen::Matrix3d Rcv;
     if (m.total() * m.channels() == 3)  // a rotation vector (cv::Rodrigues' other form)
@@ -226,7 +239,7 @@ int rotationToAnglesCv(InputArray R, Vec3d& angles, int order)
 
 Matx33d anglesToRotationCv(const Vec3d& angles, int order)
 {
-    checkOrder(order, false, "anglesToRotationCv");
+    checkFixedOrder(order, "anglesToRotationCv");
     const Eigen::Matrix3d M =
         core::anglesToRotation(readAngles(angles, "anglesToRotationCv"), order);
     return toMatx(core::photogrammetricFlip() * M.transpose());  // R = F M^T

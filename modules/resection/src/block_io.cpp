@@ -299,9 +299,9 @@ void writeBlock(const String& filename, InputArray observations,
         c.fail("imageNames", "is empty: one name per photograph is needed");
     blockio::checkCameraCount(cameras, imageCount, c);
     blockio::checkNames(imageNames, imageCount, c);
-    const Mat obs = blockio::tableArgument(observations, c, "observations", false);
+    const Mat obs = blockio::requiredTable(observations, c, "observations");
     blockio::checkObservations(obs, imageCount, c, "observations");
-    const Mat cp = blockio::tableArgument(controlPoints, c, "controlPoints", true);
+    const Mat cp = blockio::optionalTable(controlPoints, c, "controlPoints");
     blockio::checkControl(cp, c, "controlPoints");
     std::vector<BlockCamera> distinct;
     const std::vector<int> cameraOf = blockio::distinctCameras(cameras, imageCount, distinct);

@@ -311,7 +311,7 @@ void writeColmapModel(const String& directory, InputArray observations,
     blockio::checkNames(imageNames, imageCount, c);
     if (!std::isfinite(inlierThreshold))
         c.fail("inlierThreshold", format("%g: NaN or Inf", inlierThreshold));
-    const Mat obs = blockio::tableArgument(observations, c, "observations", false);
+    const Mat obs = blockio::requiredTable(observations, c, "observations");
     blockio::checkObservations(obs, imageCount, c, "observations");
     std::vector<BlockCamera> distinct;
     const std::vector<int> cameraOf = blockio::distinctCameras(cameras, imageCount, distinct);

@@ -273,15 +273,16 @@ void checkControl(const Mat& cp, const Ctx& c, const std::string& key)
 }
 
 // An InputArray table (N x 4 1-channel or N x 1 4-channel, CV_32F/CV_64F) as CV_64F.
-Mat tableArgument(InputArray a, const Ctx& c, const char* name, bool allowEmpty)
+Mat optionalTable(InputArray a, const Ctx& c, const char* name)
+{
+    return a.getMat().empty() ? Mat(0, 4, CV_64F) : requiredTable(a, c, name);
+}
+
+Mat requiredTable(InputArray a, const Ctx& c, const char* name)
 {
     Mat m = a.getMat();
     if (m.empty())
-    {
-        if (!allowEmpty)
-            c.fail(name, "is empty");
-        return Mat(0, 4, CV_64F);
-    }
+        c.fail(name, "is empty");
     if (m.depth() != CV_32F && m.depth() != CV_64F)
         c.fail(name, "has type " + typeToString(m.type()) + ": CV_32F or CV_64F is needed");
     if (m.dims == 2 && m.cols == 1 && m.channels() == 4)

@@ -74,8 +74,10 @@ Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const cha
 void checkObservations(const Mat& obs, int imageCount, const Ctx& c, const std::string& key);
 //! Rows (id, X, Y, Z): integral ids, none twice.
 void checkControl(const Mat& cp, const Ctx& c, const std::string& key);
-//! An InputArray table (N x 4 1-channel or N x 1 4-channel, CV_32F/CV_64F) as CV_64F.
-Mat tableArgument(InputArray a, const Ctx& c, const char* name, bool allowEmpty);
+//! An InputArray table (N x 4 1-channel or N x 1 4-channel, CV_32F/CV_64F) as CV_64F; empty fails.
+Mat requiredTable(InputArray a, const Ctx& c, const char* name);
+//! requiredTable() that accepts an empty table (0 x 4).
+Mat optionalTable(InputArray a, const Ctx& c, const char* name);
 
 // ---- cameras --------------------------------------------------------------------------------
 

@@ -218,7 +218,7 @@ void writeBundleColmap(const String& directory, InputArray observations,
     checkBundleOutputs(imageNames, calibrated, images, c);
     if (!std::isfinite(inlierThreshold))
         c.fail("inlierThreshold", format("%g: NaN or Inf", inlierThreshold));
-    const Mat obs = tableArgument(observations, c, "observations", false);
+    const Mat obs = requiredTable(observations, c, "observations");
     checkObservations(obs, static_cast<int>(images.size()), c, "observations");
     std::vector<double> ids, xyz, unused;
     readPointOutputs(pointIds, points, noArray(), c, ids, xyz, unused);

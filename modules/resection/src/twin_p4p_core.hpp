@@ -53,6 +53,15 @@ struct TetrahedronFrame
     }
 };
 
+//! The indices of the three known points other than m, in increasing order.
+inline void tripleWithout(int m, int* idx)
+{
+    int n = 0;
+    for (int k = 0; k < 4; ++k)
+        if (k != m)
+            idx[n++] = k;
+}
+
 /** Shape figure of a tetrahedron: its smallest height (6 vol / (2 largest face area)) over its
  *  longest edge, divided by that ratio of the regular tetrahedron, sqrt(2/3): 1 for the regular
  *  tetrahedron, 0 for coplanar points. Returns 0 for degenerate or non-finite input. */

@@ -42,10 +42,11 @@ struct VectorProblem
 /** Levenberg-Marquardt. Each iteration solves (JtJ + lambda diag(JtJ) + ridge I) d = -Jtr by LDLT,
  *  ridge = relativeRidge * max diag(JtJ); a step that lowers the cost is taken and lambda falls
  *  tenfold (not below minDamping), else lambda rises tenfold. It stops
- *  - at zero cost, after maxIterations steps (taken or not), or when the solve fails;
+ *  - at a cost of at most minCost (0: an exact fit), after maxIterations steps (taken or not), or
+ *    when the solve fails;
  *  - converged: a taken step lowers the cost by at most relativeDecrease of the new cost, or is
  *    shorter than stepTolerance (Euclidean norm of d);
- *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stepTolerance. */
+ *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stalledStep. */
 struct LevenbergMarquardtOptions
 {
     int maxIterations = 10;
@@ -54,7 +55,9 @@ struct LevenbergMarquardtOptions
     double maxDamping = 1e12;
     double relativeDecrease = 1e-10;
     double relativeRidge = 0.0;
-    double stepTolerance = 0.0;  //!< 0: no test on the step length
+    double stepTolerance = 0.0;  //!< 0: no test on the length of a taken step
+    double stalledStep = 0.0;    //!< 0: no test on the length of a rejected step
+    double minCost = 0.0;
 };
 
 //! What a driver did: the final cost, the iterations run and the steps taken.
@@ -91,7 +94,7 @@ LeastSquaresReport levenbergMarquardt(const Problem& problem, typename Problem::
     report.initialCost = cost;
     double lambda = options.initialDamping;
     int it = 0;
-    for (; it < options.maxIterations && cost > 0.0; ++it)
+    for (; it < options.maxIterations && cost > options.minCost; ++it)
     {
         if (!proceed(it, x))
             break;
@@ -102,17 +105,18 @@ LeastSquaresReport levenbergMarquardt(const Problem& problem, typename Problem::
         const LsqVector<N> step = A.ldlt().solve(-Jtr);
         if (!step.allFinite())
             break;
-        const bool shortStep = options.stepTolerance > 0.0 && step.norm() < options.stepTolerance;
+        const double length = step.norm();
         const typename Problem::Parameters next = problem.retract(x, step);
         const double nextCost = problem.cost(next);
         if (!(nextCost < cost))
         {
             lambda *= 10.0;
-            if (lambda > options.maxDamping || shortStep)
+            if (lambda > options.maxDamping || length < options.stalledStep)
                 break;
             continue;
         }
-        const bool converged = cost - nextCost <= options.relativeDecrease * nextCost || shortStep;
+        const bool converged = cost - nextCost <= options.relativeDecrease * nextCost ||
+                               length < options.stepTolerance;
         x = next;
         cost = nextCost;
         ++report.acceptedSteps;

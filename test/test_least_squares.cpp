@@ -55,21 +55,27 @@ struct ExponentialFit : cv::resection::core::VectorProblem<2>
     }
 };
 
+// Levenberg-Marquardt on the fit from p, at most 100 iterations.
+template <class Monitor = cv::resection::core::NoMonitor>
+cv::resection::core::LeastSquaresReport fitByLevenbergMarquardt(Eigen::Vector2d& p,
+                                                                Monitor proceed = Monitor())
+{
+    cv::resection::core::LevenbergMarquardtOptions options;
+    options.maxIterations = 100;
+    return cv::resection::core::levenbergMarquardt<2>(ExponentialFit(), p, options, proceed);
+}
+
 }  // namespace
 
 TEST(LeastSquaresDrivers, LevenbergMarquardtReachesTheExactFit)
 {
-    const ExponentialFit fit;
     Eigen::Vector2d p(1.0, 0.0);
-    cv::resection::core::LevenbergMarquardtOptions options;
-    options.maxIterations = 100;
-    const cv::resection::core::LeastSquaresReport report =
-        cv::resection::core::levenbergMarquardt<2>(fit, p, options);
+    const cv::resection::core::LeastSquaresReport report = fitByLevenbergMarquardt(p);
     EXPECT_NEAR(p[0], 2.0, 1e-8);
     EXPECT_NEAR(p[1], -0.7, 1e-8);
     EXPECT_LT(report.cost, 1e-16 * report.initialCost);
     EXPECT_GT(report.acceptedSteps, 0);
-    EXPECT_LE(report.iterations, options.maxIterations);
+    EXPECT_LE(report.iterations, 100);
 }
 
 TEST(LeastSquaresDrivers, GaussNewtonReachesTheExactFit)
@@ -85,20 +91,15 @@ TEST(LeastSquaresDrivers, GaussNewtonReachesTheExactFit)
 
 TEST(LeastSquaresDrivers, MonitorStopsAndTheStartIsKeptWithoutDescent)
 {
-    const ExponentialFit fit;
     Eigen::Vector2d p(1.0, 0.0);
-    cv::resection::core::LevenbergMarquardtOptions options;
-    options.maxIterations = 100;
     const cv::resection::core::LeastSquaresReport stopped =
-        cv::resection::core::levenbergMarquardt<2>(
-            fit, p, options, [](int it, const Eigen::Vector2d&) { return it < 2; });
+        fitByLevenbergMarquardt(p, [](int it, const Eigen::Vector2d&) { return it < 2; });
     EXPECT_LE(stopped.iterations, 2);
     EXPECT_LE(stopped.cost, stopped.initialCost);
-    EXPECT_NEAR(stopped.cost, fit.cost(p), 1e-15);
+    EXPECT_NEAR(stopped.cost, ExponentialFit().cost(p), 1e-15);
     // At the exact fit the cost is zero: nothing to do, the parameters stay.
     Eigen::Vector2d exact(2.0, -0.7);
-    const cv::resection::core::LeastSquaresReport none =
-        cv::resection::core::levenbergMarquardt<2>(fit, exact, options);
+    const cv::resection::core::LeastSquaresReport none = fitByLevenbergMarquardt(exact);
     EXPECT_EQ(none.acceptedSteps, 0);
     EXPECT_EQ(exact, Eigen::Vector2d(2.0, -0.7));
 }

@@ -46,7 +46,9 @@ struct VectorProblem
  *    when the solve fails;
  *  - converged: a taken step lowers the cost by at most relativeDecrease of the new cost, or is
  *    shorter than stepTolerance (Euclidean norm of d);
- *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stalledStep. */
+ *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stalledStep.
+ *  The ridge compares the diagonal entries of all parameters: it is scale-free only when they share
+ *  one unit (not for rotation and translation in object units; pose refinement uses none). */
 struct LevenbergMarquardtOptions
 {
     int maxIterations = 10;

@@ -48,11 +48,10 @@ KnownPoints readKnownPoints(InputArray knownPoints)
         k.scale = 1.0;  // all four coincide: rejected below
     for (int j = 0; j < 4; ++j)
         k.X.col(j) = (Eigen::Vector3d(p[3 * j], p[3 * j + 1], p[3 * j + 2]) - k.centre) / k.scale;
-    for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j)
-            if (!((k.X.col(i) - k.X.col(j)).norm() > 1e-12))
-                CV_Error(Error::StsBadArg,
-                         format("knownPoints: points %d and %d coincide", i + 1, j + 1));
+    Vec3d Y[4];
+    for (int j = 0; j < 4; ++j)
+        Y[j] = Vec3d(k.X(0, j), k.X(1, j), k.X(2, j));
+    detail::checkDistinctPoints(Y, 4, "knownPoints", "known points");
     double area = 0.0;
     for (int m = 0; m < 4; ++m)
     {
@@ -197,12 +196,6 @@ Eigen::Vector4d readDistances(InputArray d, const char* name)
     return D;
 }
 
-void writeColumn(OutputArray out, const std::vector<double>& v, const char* name)
-{
-    if (out.needed())
-        detail::writeMatrix(out, v.data(), static_cast<int>(v.size()), 1, name);
-}
-
 static_assert(static_cast<int>(core::TwinMethod::VirtualBasis) == TWIN_P4P_VIRTUAL_BASIS &&
                   static_cast<int>(core::TwinMethod::LeastSquares) == TWIN_P4P_LEAST_SQUARES &&
                   static_cast<int>(core::TwinMethod::Paper) == TWIN_P4P_PAPER,
@@ -260,8 +253,8 @@ void intersectAll(const KnownPoints& known, const Matrix34d& knownL, const Eigen
             r[i] = gi * known.scale;
     }
     detail::writeMatrix(points3d, xyz.data(), n, 3, "points3d");
-    writeColumn(quality, q, "quality");
-    writeColumn(residuals, r, "residuals");
+    detail::writeMatrix(quality, q.data(), static_cast<int>(q.size()), 1, "quality");
+    detail::writeMatrix(residuals, r.data(), static_cast<int>(r.size()), 1, "residuals");
 }
 
 Matrix34d firstFour(const Eigen::Matrix3Xd& m) { return m.leftCols<4>(); }

@@ -44,11 +44,15 @@ struct VectorProblem
  *  tenfold (not below minDamping), else lambda rises tenfold. It stops
  *  - at a cost of at most minCost (0: an exact fit), after maxIterations steps (taken or not), or
  *    when the solve fails;
- *  - converged: a taken step lowers the cost by at most relativeDecrease of the new cost, or is
- *    shorter than stepTolerance (Euclidean norm of d);
- *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stalledStep.
+ *  - converged: a taken step lowers the cost by at most relativeDecrease of the new cost (of the
+ *    old cost with decreaseOfOldCost), or is shorter than stepTolerance (Euclidean norm of d);
+ *  - given up: lambda exceeds maxDamping, or a rejected step is shorter than stalledStep;
+ *  - at once, with finiteStartOnly, when the cost of the start is not finite (a NaN cost never
+ *    iterates; without it an infinite one takes any step of finite cost).
  *  The ridge compares the diagonal entries of all parameters: it is scale-free only when they share
- *  one unit (not for rotation and translation in object units; pose refinement uses none). */
+ *  one unit (not for rotation and translation in object units; pose refinement uses none).
+ *  absoluteRidge, added to every diagonal entry after the damping and the relative ridge, is a
+ *  fixed floor in the unit of JtJ instead. */
 struct LevenbergMarquardtOptions
 {
     int maxIterations = 10;
@@ -57,9 +61,12 @@ struct LevenbergMarquardtOptions
     double maxDamping = 1e12;
     double relativeDecrease = 1e-10;
     double relativeRidge = 0.0;
+    double absoluteRidge = 0.0;
     double stepTolerance = 0.0;  //!< 0: no test on the length of a taken step
     double stalledStep = 0.0;    //!< 0: no test on the length of a rejected step
     double minCost = 0.0;
+    bool decreaseOfOldCost = false;  //!< relativeDecrease of the cost before the step
+    bool finiteStartOnly = false;    //!< no iteration from a start of infinite cost
 };
 
 //! What a driver did: the final cost, the iterations run and the steps taken.
@@ -96,7 +103,8 @@ LeastSquaresReport levenbergMarquardt(const Problem& problem, typename Problem::
     report.initialCost = cost;
     double lambda = options.initialDamping;
     int it = 0;
-    for (; it < options.maxIterations && cost > options.minCost; ++it)
+    const bool start = !options.finiteStartOnly || std::isfinite(cost);
+    for (; start && it < options.maxIterations && cost > options.minCost; ++it)
     {
         if (!proceed(it, x))
             break;
@@ -104,6 +112,8 @@ LeastSquaresReport levenbergMarquardt(const Problem& problem, typename Problem::
         A.diagonal() *= 1.0 + lambda;
         if (options.relativeRidge > 0.0)
             A.diagonal().array() += options.relativeRidge * (JtJ.diagonal().maxCoeff() + 1e-300);
+        if (options.absoluteRidge > 0.0)
+            A.diagonal().array() += options.absoluteRidge;
         const LsqVector<N> step = A.ldlt().solve(-Jtr);
         if (!step.allFinite())
             break;
@@ -117,7 +127,8 @@ LeastSquaresReport levenbergMarquardt(const Problem& problem, typename Problem::
                 break;
             continue;
         }
-        const bool converged = cost - nextCost <= options.relativeDecrease * nextCost ||
+        const double reference = options.decreaseOfOldCost ? cost : nextCost;
+        const bool converged = cost - nextCost <= options.relativeDecrease * reference ||
                                length < options.stepTolerance;
         x = next;
         cost = nextCost;

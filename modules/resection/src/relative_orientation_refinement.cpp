@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The resection authors.
 // The residuals of a relative orientation (Sampson's, the y-parallax of eq. 10) and the rigorous
-// relative orientation of 3.(7): Levenberg-Marquardt on the five parameters of a pose.
-#include <Eigen/Cholesky>
-
-#include <algorithm>
+// relative orientation of 3.(7): Levenberg-Marquardt (least_squares.hpp) on the five parameters of
+// a pose.
 #include <cmath>
 #include <limits>
 
+#include "least_squares.hpp"
 #include "pope.hpp"
 #include "relative_orientation_core.hpp"
 #include "relative_orientation_rays.hpp"
@@ -110,12 +109,6 @@ void tangentBasis(const Eigen::Vector3d& b, Eigen::Vector3d& t1, Eigen::Vector3d
 
 using Vector5 = Eigen::Matrix<double, 5, 1>;
 
-struct Normal5
-{
-    Eigen::Matrix<double, 5, 5> JtJ;
-    Vector5 Jtr;
-};
-
 // What the residuals and their derivatives by the parameters (w, beta) of a pose need (Q exp([w]x),
 // b + beta1 t1 + beta2 t2): A and dA / dw_k = -[b]x Q [e_k]x, dA / dbeta_j = -[t_j]x Q; for the
 // y-parallax also the model Z axis and its derivatives along the tangents.
@@ -205,11 +198,12 @@ bool yParallaxRow(const PoseLinearisation& L, const ResidualSpec& spec, const Ei
 // The normal equations of the residuals over the selected points at a pose, and their cost (the
 // points where a residual is undefined left out).
 double normalEquations(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, const int* idx,
-                       int count, const ResidualSpec& spec, const RelativePose& pose, Normal5& ne)
+                       int count, const ResidualSpec& spec, const RelativePose& pose,
+                       Eigen::Matrix<double, 5, 5>& JtJ, Vector5& Jtr)
 {
     const PoseLinearisation L(pose, spec.kind);
-    ne.JtJ.setZero();
-    ne.Jtr.setZero();
+    JtJ.setZero();
+    Jtr.setZero();
     double cost = 0.0;
     Vector5 J;
     for (int k = 0; k < count; ++k)
@@ -222,8 +216,8 @@ double normalEquations(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2, con
         if (!defined)
             continue;
         cost += r * r;
-        ne.JtJ.noalias() += J * J.transpose();
-        ne.Jtr.noalias() += J * r;
+        JtJ.noalias() += J * J.transpose();
+        Jtr.noalias() += J * r;
     }
     return cost;
 }
@@ -238,57 +232,64 @@ RelativePose applyStep(const RelativePose& pose, const Vector5& step)
     return next;
 }
 
+// The residuals of the selected points as a problem of levenbergMarquardt() in the five parameters
+// (w, beta) of a pose (PoseLinearisation).
+struct RelativeOrientationProblem
+{
+    using Parameters = RelativePose;
+    const Eigen::Vector2d* x1;
+    const Eigen::Vector2d* x2;
+    const int* idx;
+    int count;
+    const ResidualSpec& spec;
+
+    double cost(const RelativePose& pose) const
+    {
+        return residualCost(x1, x2, idx, count, pose, spec);
+    }
+    double normalEquations(const RelativePose& pose, Eigen::Matrix<double, 5, 5>& JtJ,
+                           Vector5& Jtr) const
+    {
+        return core::normalEquations(x1, x2, idx, count, spec, pose, JtJ, Jtr);
+    }
+    RelativePose retract(const RelativePose& pose, const Vector5& step) const
+    {
+        return applyStep(pose, step);
+    }
+};
+
 }  // namespace
 
 double refineRelativeOrientation(const Eigen::Vector2d* x1, const Eigen::Vector2d* x2,
                                  const int* idx, int count, const ResidualSpec& spec,
                                  int maxIterations, RelativePose& pose, int* iterations)
 {
-    Normal5 ne;
-    double cost = normalEquations(x1, x2, idx, count, spec, pose, ne);
-    int it = 0;
-    if (count < 5 || !std::isfinite(cost))
+    const RelativeOrientationProblem problem{x1, x2, idx, count, spec};
+    if (count < 5)
     {
+        Eigen::Matrix<double, 5, 5> JtJ;
+        Vector5 Jtr;
         if (iterations)
             *iterations = 0;
-        return cost;
+        return problem.normalEquations(pose, JtJ, Jtr);
     }
-    double lambda = 1e-4;
-    for (; it < maxIterations && cost > 0.0; ++it)
-    {
-        Eigen::Matrix<double, 5, 5> M = ne.JtJ;
-        M.diagonal() *= 1.0 + lambda;
-        M.diagonal().array() += 1e-15 * (ne.JtJ.diagonal().maxCoeff() + 1e-300);
-        const Vector5 step = M.ldlt().solve(-ne.Jtr);
-        if (!step.allFinite())
-            break;
-        const RelativePose next = applyStep(pose, step);
-        const double nextCost = residualCost(x1, x2, idx, count, next, spec);
-        if (nextCost < cost)
-        {
-            const bool converged = cost - nextCost <= 1e-14 * cost || step.norm() < 1e-15;
-            pose = next;
-            cost = nextCost;
-            lambda = std::max(1e-9, 0.1 * lambda);
-            if (converged)
-            {
-                ++it;
-                break;
-            }
-            cost = normalEquations(x1, x2, idx, count, spec, pose, ne);
-        }
-        else
-        {
-            // A rejected step below 1e-12 (radians, unit base) is rounding at the minimum: the
-            // larger damping that follows would only shorten it, and the pose stays as it is.
-            lambda *= 10.0;
-            if (lambda > 1e8 || step.norm() < 1e-12)
-                break;
-        }
-    }
+    LevenbergMarquardtOptions options;
+    options.maxIterations = maxIterations;
+    options.initialDamping = 1e-4;
+    options.minDamping = 1e-9;
+    options.maxDamping = 1e8;
+    options.relativeDecrease = 1e-14;
+    options.decreaseOfOldCost = true;
+    options.relativeRidge = 1e-15;
+    options.stepTolerance = 1e-15;
+    // A rejected step below 1e-12 (radians, unit base) is rounding at the minimum: the larger
+    // damping that follows would only shorten it, and the pose stays as it is.
+    options.stalledStep = 1e-12;
+    options.finiteStartOnly = true;
+    const LeastSquaresReport report = levenbergMarquardt<5>(problem, pose, options);
     if (iterations)
-        *iterations = it;
-    return cost;
+        *iterations = report.iterations;
+    return report.cost;
 }
 
 }  // namespace core

@@ -2,11 +2,10 @@
 // Copyright 2026 The resection authors.
 // The span search of a rank-deficient eight-point system (planar scenes): the essential matrices
 // (eq. 5's internal constraints) in the span of the near-null eigenvectors of eq. 9.
-#include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <cmath>
 
+#include "least_squares.hpp"
 #include "relative_orientation_core.hpp"
 
 namespace cv {
@@ -50,46 +49,61 @@ Eigen::Matrix<double, 9, 4> essentialJacobian(const Eigen::Matrix3d* basis, int 
     return J;
 }
 
-// Levenberg-Marquardt on the unit sphere of alpha (essentialJacobian(); d <= 4) from alpha; B
+// ||B B^T B - B||_F^2 over the unit sphere of alpha (d <= 4) as a problem of levenbergMarquardt():
+// a step moves alpha to (alpha + step).normalized(); the rows of the unused alpha_d.. are identity
+// in the normal equations (their step is zero).
+struct EssentialResidualProblem
+{
+    using Parameters = Eigen::Vector4d;
+    const Eigen::Matrix3d* basis;
+    int d;
+
+    double cost(const Eigen::Vector4d& alpha) const
+    {
+        Eigen::Matrix3d B;
+        return essentialResidual(basis, d, alpha, B).squaredNorm();
+    }
+    double normalEquations(const Eigen::Vector4d& alpha, Eigen::Matrix4d& JtJ,
+                           Eigen::Vector4d& Jtr) const
+    {
+        Eigen::Matrix3d B;
+        const Eigen::Matrix<double, 9, 1> r = essentialResidual(basis, d, alpha, B);
+        const Eigen::Matrix<double, 9, 4> J = essentialJacobian(basis, d, alpha, B);
+        JtJ = (J.transpose() * J);
+        Jtr = J.transpose() * r;
+        for (int k = d; k < 4; ++k)
+            JtJ(k, k) = 1.0;
+        return r.squaredNorm();
+    }
+    Eigen::Vector4d retract(const Eigen::Vector4d& alpha, const Eigen::Vector4d& step) const
+    {
+        return (alpha + step).normalized();
+    }
+};
+
+// Levenberg-Marquardt on the unit sphere of alpha (EssentialResidualProblem) from alpha; B
 // receives the matrix of the result. @return its cost ||B B^T B - B||_F^2.
 double minimiseEssentialResidual(const Eigen::Matrix3d* basis, int d, Eigen::Vector4d& alpha,
                                  Eigen::Matrix3d& B)
 {
-    Eigen::Matrix<double, 9, 1> r = essentialResidual(basis, d, alpha, B);
-    double cost = r.squaredNorm(), mu = 1e-3;
-    for (int it = 0; it < 50 && cost > 1e-30; ++it)
-    {
-        const Eigen::Matrix<double, 9, 4> J = essentialJacobian(basis, d, alpha, B);
-        Eigen::Matrix4d M = (J.transpose() * J);
-        const Eigen::Vector4d g = J.transpose() * r;
-        M.diagonal() *= 1.0 + mu;
-        for (int k = d; k < 4; ++k)
-            M(k, k) = 1.0;
-        M.diagonal().array() += 1e-15;
-        const Eigen::Vector4d step = M.ldlt().solve(-g);
-        if (!step.allFinite())
-            break;
-        const Eigen::Vector4d next = (alpha + step).normalized();
-        Eigen::Matrix3d Bn;
-        const Eigen::Matrix<double, 9, 1> rn = essentialResidual(basis, d, next, Bn);
-        if (rn.squaredNorm() < cost)
-        {
-            // Converged, or at a minimum of ||B B^T B - B|| above zero (noisy data: no exact
-            // essential matrix in the span), where the steps only creep: a decrease below 1e-9 of
-            // the cost moves B far less than the refinement that follows resolves.
-            const bool converged = step.norm() < 1e-13 || cost - rn.squaredNorm() <= 1e-9 * cost;
-            alpha = next;
-            r = rn;
-            B = Bn;
-            cost = rn.squaredNorm();
-            mu = std::max(1e-12, 0.1 * mu);
-            if (converged)
-                break;
-        }
-        else if ((mu *= 10.0) > 1e8 || step.norm() < 1e-12)
-            break;  // no descent even for a step at rounding level
-    }
-    return cost;
+    LevenbergMarquardtOptions options;
+    options.maxIterations = 50;
+    options.minCost = 1e-30;
+    options.initialDamping = 1e-3;
+    options.minDamping = 1e-12;
+    options.maxDamping = 1e8;
+    options.absoluteRidge = 1e-15;
+    // Converged, or at a minimum of ||B B^T B - B|| above zero (noisy data: no exact essential
+    // matrix in the span), where the steps only creep: a decrease below 1e-9 of the cost moves B
+    // far less than the refinement that follows resolves.
+    options.relativeDecrease = 1e-9;
+    options.decreaseOfOldCost = true;
+    options.stepTolerance = 1e-13;
+    options.stalledStep = 1e-12;  // no descent even for a step at rounding level
+    const LeastSquaresReport report =
+        levenbergMarquardt<4>(EssentialResidualProblem{basis, d}, alpha, options);
+    essentialResidual(basis, d, alpha, B);
+    return report.cost;
 }
 
 }  // namespace

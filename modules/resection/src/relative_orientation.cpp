@@ -14,6 +14,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "array_io.hpp"
+#include "numerics.hpp"
 #include "opencv2/resection/relative_orientation.hpp"
 #include "pope.hpp"
 #include "precomp.hpp"
@@ -64,8 +65,6 @@ namespace {
 constexpr double kDefaultThresholdRatio = 2.0 / 45.0;
 // Upper bound of RelativeOrientationParams::maxIterations (Levenberg-Marquardt iterations).
 constexpr int kMaxRefinementIterations = 1000;
-
-const Eigen::Matrix3d kFlip = Eigen::Vector3d(1, -1, -1).asDiagonal();  // photogrammetric <-> cv
 
 void checkIdentical(const std::vector<Eigen::Vector2d>& x, const char* name)
 {
@@ -249,8 +248,9 @@ int rankDeficiencyOf(const core::LinearSolution& lin, double yParallaxNormalised
 void writeRt(const core::RelativePose& pose, OutputArray R, OutputArray t)
 {
     // x2 = R x1 + t: R = F Q^T F, t = -F Q^T b (Q = m^T n, b = m^T e1).
-    const Matx33d Rcv = toMatx(kFlip * pose.Q.transpose() * kFlip);
-    const Eigen::Vector3d tcv = -(kFlip * pose.Q.transpose() * pose.b);
+    const Eigen::Matrix3d F = core::photogrammetricFlip();
+    const Matx33d Rcv = toMatx(F * pose.Q.transpose() * F);
+    const Eigen::Vector3d tcv = -(F * pose.Q.transpose() * pose.b);
     detail::writeMatrix(R, Rcv.val, 3, 3, "R");
     detail::writeVector(t, Vec3d(tcv.x(), tcv.y(), tcv.z()), "t");
 }
@@ -460,9 +460,10 @@ RelativeOrientation relativeOrientationFromRt(InputArray R, InputArray t)
                  "relativeOrientationFromRt: t = (0, 0, 0) must be nonzero "
                  "(zero base)");
     // Inverse of writeRt: Q = F R^T F, b = -Q F t / |t|.
+    const Eigen::Matrix3d F = core::photogrammetricFlip();
     core::RelativePose pose;
-    pose.Q = kFlip * Rcv.transpose() * kFlip;
-    pose.b = -(pose.Q * kFlip * tcv).normalized();
+    pose.Q = F * Rcv.transpose() * F;
+    pose.b = -(pose.Q * F * tcv).normalized();
     return geometryOf(pose);
 }
 

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numerics.hpp"
 #include "relative_orientation_core.hpp"
 #include "relative_orientation_rays.hpp"
 
@@ -39,7 +40,10 @@ Eigen::Matrix3d rightRotation(double omega2, double phi2, double kappa2)
     return w * leftRotation(phi2, kappa2);  // [omega2][phi2][kappa2], eq. 13-2
 }
 
-Eigen::Matrix3d coplanarityMatrix(const RelativePose& pose) { return -ro::skew(pose.b) * pose.Q; }
+Eigen::Matrix3d coplanarityMatrix(const RelativePose& pose)
+{
+    return -crossProductMatrix(pose.b) * pose.Q;
+}
 
 RelativePose poseFromRotations(const Eigen::Matrix3d& m, const Eigen::Matrix3d& n)
 {

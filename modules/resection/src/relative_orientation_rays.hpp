@@ -20,13 +20,6 @@ namespace ro {
 
 constexpr double kPi = 3.14159265358979323846;
 
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v)
-{
-    Eigen::Matrix3d S;
-    S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return S;
-}
-
 inline Eigen::Vector3d ray(const Eigen::Vector2d& x) { return Eigen::Vector3d(x.x(), x.y(), -1.0); }
 
 inline int at(const int* idx, int k) { return idx ? idx[k] : k; }

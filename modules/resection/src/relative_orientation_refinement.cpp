@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "least_squares.hpp"
+#include "numerics.hpp"
 #include "pope.hpp"
 #include "relative_orientation_core.hpp"
 #include "relative_orientation_rays.hpp"
@@ -18,7 +19,6 @@ namespace core {
 using ro::at;
 using ro::modelZ;
 using ro::ray;
-using ro::skew;
 
 // ---- residuals ----------------------------------------------------------------------------------
 
@@ -123,11 +123,11 @@ struct PoseLinearisation
     {
         Eigen::Vector3d t[2];
         tangentBasis(pose.b, t[0], t[1]);
-        const Eigen::Matrix3d SbQ = skew(pose.b) * pose.Q;
+        const Eigen::Matrix3d SbQ = crossProductMatrix(pose.b) * pose.Q;
         for (int k = 0; k < 3; ++k)
-            dA[k] = -SbQ * skew(Eigen::Vector3d::Unit(k));
+            dA[k] = -SbQ * crossProductMatrix(Eigen::Vector3d::Unit(k));
         for (int j = 0; j < 2; ++j)
-            dA[3 + j] = -skew(t[j]) * pose.Q;
+            dA[3 + j] = -crossProductMatrix(t[j]) * pose.Q;
         double s = 1.0;
         mz = modelZ(pose.b, s);
         if (kind != Residual::YParallax)

@@ -530,6 +530,55 @@ TEST(BlockIo, ResultFileRoundTripsThroughYamlAndJson)
         EXPECT_NE(text.find(word), std::string::npos) << word;
 }
 
+// writeBlockResult refuses what readBlockResult refuses: a NaN or infinite value of an image (R,
+// centre, angles, rmsError) or of the report, naming the image and the field.
+TEST(BlockIo, WriteBlockResultRefusesNonFiniteValues)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 5, false);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::string path = dir.file("bad.yml");
+    const auto message = [&](const std::vector<rs::BlockImage>& images, const rs::BlockReport& r) {
+        std::remove(path.c_str());
+        try
+        {
+            rs::writeBlockResult(path, b.names, images, b.ids, b.points, cv::noArray(), r);
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            EXPECT_FALSE(fs::exists(path)) << "a file was written";
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    std::vector<rs::BlockImage> images = b.images;
+    images[1].R(2, 1) = nan;
+    std::string m = message(images, rs::BlockReport());
+    EXPECT_NE(m.find("'images[1].R'"), std::string::npos) << m;
+    EXPECT_NE(m.find("IMG_0001.JPG"), std::string::npos) << m;
+    EXPECT_NE(m.find("nan"), std::string::npos) << m;
+    images = b.images;
+    images[2].centre[0] = -inf;
+    m = message(images, rs::BlockReport());
+    EXPECT_NE(m.find("'images[2].centre'"), std::string::npos) << m;
+    EXPECT_NE(m.find("IMG_0002.JPG"), std::string::npos) << m;
+    EXPECT_NE(m.find("-inf"), std::string::npos) << m;
+    images = b.images;
+    images[0].angles[2] = inf;
+    EXPECT_NE(message(images, rs::BlockReport()).find("'images[0].angles'"), std::string::npos);
+    images = b.images;
+    images[0].rmsError = nan;
+    EXPECT_NE(message(images, rs::BlockReport()).find("'images[0].rmsError'"), std::string::npos);
+    rs::BlockReport r;
+    r.imageRms = nan;
+    EXPECT_NE(message(b.images, r).find("'report.imageRms'"), std::string::npos);
+    r = rs::BlockReport();
+    r.connectionRms = {-1, 0.5, inf};
+    EXPECT_NE(message(b.images, r).find("'report.connectionRms'"), std::string::npos);
+}
+
 // ---- the COLMAP model --------------------------------------------------------------------------
 
 // Non-comment lines of a file; images.txt keeps its (possibly empty) POINTS2D lines.

@@ -74,6 +74,16 @@ std::string describe(const FileNode& n)
     return "a value of unknown type";
 }
 
+void checkFinite(const Ctx& c, const std::string& key, const double* v, int count,
+                 const std::string& of)
+{
+    for (int i = 0; i < count; ++i)
+        if (!std::isfinite(v[i]))
+            c.fail(key, (of.empty() ? std::string() : of + ": ") +
+                            (count > 1 ? format("element %d is %g", i, v[i]) : format("%g", v[i])) +
+                            ": NaN or Inf is not accepted");
+}
+
 // ---- scalar readers -------------------------------------------------------------------------
 
 double readNumber(const FileNode& n, const Ctx& c, const std::string& key)

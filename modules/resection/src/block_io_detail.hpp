@@ -54,6 +54,11 @@ std::string sub(const std::string& key, const char* child);  //!< "key.child"
 std::string sub(const std::string& key, int index);          //!< "key[index]"
 std::string describe(const FileNode& n);  //!< "the string \"abc\"", "a map", ... for messages
 
+//! Every one of the `count` values finite, else fails naming `key`, the element (when count > 1),
+//! the value and `of` (e.g. "of photograph 'IMG_1.JPG'") when it is given: what the readers refuse.
+void checkFinite(const Ctx& c, const std::string& key, const double* v, int count,
+                 const std::string& of = std::string());
+
 // ---- scalar readers: each throws naming the key and what was found ---------------------------
 
 double readNumber(const FileNode& n, const Ctx& c, const std::string& key);    //!< finite

@@ -5,6 +5,7 @@
 // Every error names the function, the file (or argument), the key and the offending value.
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "array_io.hpp"
@@ -93,6 +94,31 @@ BlockImage readImageResult(const FileNode& n, const Ctx& c, const std::string& k
     return im;
 }
 
+// Every value writeImageResult() and writeReport() write finite (as the readers require), naming
+// the photograph and the field.
+void checkResultValues(const std::vector<String>& names, const std::vector<BlockImage>& images,
+                       const BlockReport& r, const Ctx& c)
+{
+    for (int i = 0; i < static_cast<int>(images.size()); ++i)
+    {
+        const BlockImage& im = images[i];
+        const std::string key = sub("images", i);
+        const std::string of = "photograph '" + imageName(names, i) + "'";
+        checkFinite(c, sub(key, "R"), im.R.val, 9, of);
+        checkFinite(c, sub(key, "centre"), im.centre.val, 3, of);
+        checkFinite(c, sub(key, "angles"), im.angles.val, 3, of);
+        checkFinite(c, sub(key, "rmsError"), &im.rmsError, 1, of);
+    }
+    checkFinite(c, "report.connectionRms", r.connectionRms.data(),
+                static_cast<int>(r.connectionRms.size()));
+    for (const auto& field : {std::make_pair("report.imageRms", r.imageRms),
+                              std::make_pair("report.inlierThreshold", r.inlierThreshold),
+                              std::make_pair("report.controlScale", r.controlScale),
+                              std::make_pair("report.controlRms", r.controlRms),
+                              std::make_pair("report.seconds", r.seconds)})
+        checkFinite(c, field.first, &field.second, 1);
+}
+
 BlockReport readReport(const FileNode& n, const Ctx& c)
 {
     if (!n.isMap())
@@ -127,6 +153,7 @@ void writeBlockResult(const String& filename, const std::vector<String>& imageNa
     const blockio::Ctx c{"writeBlockResult: argument"};
     const int imageCount = static_cast<int>(images.size());
     blockio::checkNames(imageNames, imageCount, c);
+    blockio::checkResultValues(imageNames, images, report, c);
     std::vector<double> ids, xyz, ray;
     blockio::readPointOutputs(pointIds, points, rays, c, ids, xyz, ray);
     Mat table(static_cast<int>(ids.size()), 5, CV_64F);

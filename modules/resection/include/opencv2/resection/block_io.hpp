@@ -65,9 +65,10 @@ opencv-matrix of rows (id, X, Y, Z, rays); `report`: every BlockReport field (da
 
 @param filename `.json` writes JSON, anything else YAML.
 @param imageNames one name per photograph, or empty (then "image_<index>").
-@param images the output of orientBlock().
+@param images the output of orientBlock(); a NaN or infinite R, centre, angles or rmsError is
+refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value).
 @param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays).
-@param report the output of orientBlock().
+@param report the output of orientBlock(); a NaN or infinite value is refused (`report.imageRms`).
 */
 CV_EXPORTS_W void writeBlockResult(const String& filename, const std::vector<String>& imageNames,
                                    const std::vector<BlockImage>& images, InputArray pointIds,

@@ -530,6 +530,45 @@ TEST(BlockIo, ResultFileRoundTripsThroughYamlAndJson)
         EXPECT_NE(text.find(word), std::string::npos) << word;
 }
 
+// A result without placed points (writeBlockResult writes `points: []`) reads back: no ids, no
+// points, no rays, in every output kind.
+TEST(BlockIo, ResultFileWithoutPointsRoundTrips)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 4, false);
+    rs::BlockReport r;
+    r.unplacedPoints = {10, 13};
+    for (const char* ext : {".yml", ".json"})
+    {
+        SCOPED_TRACE(ext);
+        const std::string path = dir.file(std::string("empty") + ext);
+        rs::writeBlockResult(path, b.names, b.images, cv::noArray(), cv::noArray(), cv::noArray(),
+                             r);
+        std::vector<cv::String> names;
+        std::vector<rs::BlockImage> images;
+        std::vector<int> ids = {7}, rays = {7};
+        cv::Mat points(2, 2, CV_8U);
+        rs::BlockReport rr;
+        rs::readBlockResult(path, names, images, ids, points, rays, rr);
+        EXPECT_EQ(names, b.names);
+        ASSERT_EQ(images.size(), b.images.size());
+        for (size_t i = 0; i < images.size(); ++i)
+        {
+            EXPECT_EQ(cv::norm(images[i].R - b.images[i].R, cv::NORM_INF), 0.0);
+            EXPECT_EQ(images[i].centre, b.images[i].centre);
+        }
+        EXPECT_TRUE(ids.empty());
+        EXPECT_TRUE(rays.empty());
+        EXPECT_TRUE(points.empty());
+        EXPECT_EQ(rr.unplacedPoints, r.unplacedPoints);
+        cv::Mat idsMat, pointsMat, raysMat;
+        rs::readBlockResult(path, names, images, idsMat, pointsMat, raysMat, rr);
+        EXPECT_TRUE(idsMat.empty());
+        EXPECT_TRUE(pointsMat.empty());
+        EXPECT_TRUE(raysMat.empty());
+    }
+}
+
 // writeBlockResult refuses what readBlockResult refuses: a NaN or infinite value of an image (R,
 // centre, angles, rmsError) or of the report, naming the image and the field.
 TEST(BlockIo, WriteBlockResultRefusesNonFiniteValues)

@@ -213,15 +213,22 @@ void readBlockResult(const String& filename, std::vector<String>& imageNames,
         table.convertTo(table, CV_64F);
     }
     const BlockReport r = blockio::readReport(fs["report"], c);
-    Mat ids, rayCount, xyz = table.colRange(1, 4).clone();
-    table.col(0).convertTo(ids, CV_32S);
-    table.col(4).convertTo(rayCount, CV_32S);
+    // Row by row: a table without rows (`points: []`) has none (no Mat iterator over it).
+    std::vector<int> ids(table.rows), rayCount(table.rows);
+    std::vector<double> xyz(3 * static_cast<size_t>(table.rows));
+    for (int i = 0; i < table.rows; ++i)
+    {
+        const double* row = table.ptr<double>(i);
+        blockio::checkFinite(c, blockio::sub("points", i), row, 5);
+        ids[i] = saturate_cast<int>(row[0]);
+        std::copy(row + 1, row + 4, &xyz[3 * static_cast<size_t>(i)]);
+        rayCount[i] = saturate_cast<int>(row[4]);
+    }
     imageNames = names;
     images = ims;
-    detail::writeIndices(pointIds, std::vector<int>(ids.begin<int>(), ids.end<int>()), "pointIds");
-    detail::writeMatrix(points, xyz.ptr<double>(), xyz.rows, 3, "points");
-    detail::writeIndices(rays, std::vector<int>(rayCount.begin<int>(), rayCount.end<int>()),
-                         "rays");
+    detail::writeIndices(pointIds, ids, "pointIds");
+    detail::writeMatrix(points, xyz.data(), table.rows, 3, "points");
+    detail::writeIndices(rays, rayCount, "rays");
     report = r;
 }
 

@@ -67,7 +67,8 @@ opencv-matrix of rows (id, X, Y, Z, rays); `report`: every BlockReport field (da
 @param imageNames one name per photograph, or empty (then "image_<index>").
 @param images the output of orientBlock(); a NaN or infinite R, centre, angles or rmsError is
 refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value).
-@param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays).
+@param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays);
+N may be 0 (`points: []` in the file).
 @param report the output of orientBlock(); a NaN or infinite value is refused (`report.imageRms`).
 */
 CV_EXPORTS_W void writeBlockResult(const String& filename, const std::vector<String>& imageNames,
@@ -79,7 +80,7 @@ last bit, but the angles, which are stored in degrees and come back within about
 
 @param filename the result file.
 @param imageNames, images, pointIds (CV_32S), points (N x 3 CV_64F), rays (CV_32S), report as
-written.
+written; a file without points gives empty pointIds, points and rays.
 */
 CV_EXPORTS_W void readBlockResult(const String& filename, CV_OUT std::vector<String>& imageNames,
                                   CV_OUT std::vector<BlockImage>& images, OutputArray pointIds,

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -266,6 +268,71 @@ TEST(BundleIo, BadArgumentsAreNamedWithTheirValue)
                           a.sigmas, a.report);
     });
     EXPECT_NE(m.find("'points'"), std::string::npos) << m;
+}
+
+// A NaN or infinite report field (or image value) is refused, naming the field, and no file is
+// written: the bundle result file holds finite numbers only.
+TEST(BundleIo, NonFiniteReportFieldsAreRefusedByName)
+{
+    const AdjustedBlock& a = adjusted();
+    TempDir dir;
+    const std::string path = dir.file("r.yml");
+    const auto message = [&](const std::vector<BundleImage>& images, const BundleReport& r) {
+        std::remove(path.c_str());
+        try
+        {
+            writeBundleResult(path, {}, a.cal, images, a.ids, a.points, a.sigmas, r);
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+            EXPECT_TRUE(slurp(path).empty()) << "a file was written";
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    struct Case
+    {
+        const char* key;
+        void (*spoil)(BundleReport&, double);
+        double value;
+    };
+    const std::vector<Case> cases = {
+        {"'report.sigma0'", [](BundleReport& r, double v) { r.sigma0 = v; }, nan},
+        {"'report.rmsError'", [](BundleReport& r, double v) { r.rmsError = v; }, inf},
+        {"'report.initialRmsError'", [](BundleReport& r, double v) { r.initialRmsError = v; },
+         -inf},
+        {"'report.controlRms'", [](BundleReport& r, double v) { r.controlRms = v; }, nan},
+        {"'report.seconds'", [](BundleReport& r, double v) { r.seconds = v; }, nan},
+        {"'report.pointRms'", [](BundleReport& r, double v) { r.pointRms.back() = v; }, nan},
+        {"'report.cameraSigmas[0].K1'",
+         [](BundleReport& r, double v) {
+             r.cameraSigmas.resize(1);
+             r.cameraSigmas[0].K1 = v;
+         },
+         inf},
+    };
+    ASSERT_FALSE(a.report.pointRms.empty());
+    for (const Case& c : cases)
+    {
+        SCOPED_TRACE(c.key);
+        BundleReport r = a.report;
+        c.spoil(r, c.value);
+        const std::string m = message(a.images, r);
+        EXPECT_NE(m.find(c.key), std::string::npos) << m;
+        EXPECT_NE(m.find(format("%g", c.value)), std::string::npos) << m;
+    }
+    std::vector<BundleImage> images = a.images;
+    images[4].centreSigma[1] = nan;
+    std::string m = message(images, a.report);
+    EXPECT_NE(m.find("'images[4].centreSigma'"), std::string::npos) << m;
+    images = a.images;
+    images[2].R(0, 0) = inf;
+    m = message(images, a.report);
+    EXPECT_NE(m.find("'images[2].R'"), std::string::npos) << m;
+    EXPECT_NE(m.find("image_2"), std::string::npos) << m;
 }
 
 TEST(BundleCli, AdjustSyntheticBlockEndToEnd)

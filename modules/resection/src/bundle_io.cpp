@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -49,10 +50,47 @@ void checkBundleOutputs(const std::vector<String>& names,
                           static_cast<int>(calibrated.size())));
 }
 
+//! The values of an interior orientation that writeInteriorValues() writes.
+std::vector<std::pair<const char*, double>> interiorValues(const InteriorOrientation& io)
+{
+    return {{"c", io.c},   {"x0", io.x0}, {"y0", io.y0}, {"K1", io.K1}, {"K2", io.K2},
+            {"K3", io.K3}, {"P1", io.P1}, {"P2", io.P2}, {"B1", io.B1}, {"B2", io.B2}};
+}
+
+//! Every number of the images and of the report that writeBundleResult() writes is finite (the
+//! file holds no NaN or Inf), naming the photograph and the field.
+void checkResultValues(const std::vector<String>& names, const std::vector<BundleImage>& images,
+                       const BundleReport& r, const Ctx& c)
+{
+    for (int i = 0; i < static_cast<int>(images.size()); ++i)
+    {
+        const BundleImage& im = images[i];
+        const std::string key = sub("images", i);
+        const std::string of = "photograph '" + imageName(names, i) + "'";
+        checkFinite(c, sub(key, "R"), im.R.val, 9, of);
+        checkFinite(c, sub(key, "centre"), im.centre.val, 3, of);
+        checkFinite(c, sub(key, "angles"), im.angles.val, 3, of);
+        checkFinite(c, sub(key, "centreSigma"), im.centreSigma.val, 3, of);
+        checkFinite(c, sub(key, "anglesSigma"), im.anglesSigma.val, 3, of);
+        checkFinite(c, sub(key, "rmsError"), &im.rmsError, 1, of);
+    }
+    for (const auto& field :
+         {std::make_pair("report.sigma0", r.sigma0), std::make_pair("report.rmsError", r.rmsError),
+          std::make_pair("report.initialRmsError", r.initialRmsError),
+          std::make_pair("report.controlRms", r.controlRms),
+          std::make_pair("report.seconds", r.seconds)})
+        checkFinite(c, field.first, &field.second, 1);
+    checkFinite(c, "report.pointRms", r.pointRms.data(), static_cast<int>(r.pointRms.size()));
+    for (size_t k = 0; k < r.cameraSigmas.size(); ++k)
+        for (const auto& v : interiorValues(r.cameraSigmas[k]))
+            checkFinite(c, sub(sub("report.cameraSigmas", static_cast<int>(k)), v.first), &v.second,
+                        1);
+}
+
 void writeInteriorValues(FileStorage& fs, const InteriorOrientation& io)
 {
-    fs << "c" << io.c << "x0" << io.x0 << "y0" << io.y0 << "K1" << io.K1 << "K2" << io.K2;
-    fs << "K3" << io.K3 << "P1" << io.P1 << "P2" << io.P2 << "B1" << io.B1 << "B2" << io.B2;
+    for (const auto& v : interiorValues(io))
+        fs << v.first << v.second;
 }
 
 void writeBundleCamera(FileStorage& fs, const InteriorOrientation& io,
@@ -187,6 +225,7 @@ void writeBundleResult(const String& filename, const std::vector<String>& imageN
         c.fail("report.cameraSigmas", format("has %d entries for %d calibrated camera(s)",
                                              static_cast<int>(report.cameraSigmas.size()),
                                              static_cast<int>(calibrated.size())));
+    checkResultValues(imageNames, images, report, c);
     const Mat table = pointTable(pointIds, points, pointSigmas, report, c);
     FileStorage fs;
     openWrite(fs, filename, "writeBundleResult");

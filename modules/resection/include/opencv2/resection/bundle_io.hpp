@@ -33,7 +33,10 @@ rms_px);
 
 @param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).
 @param imageNames one name per photograph, or empty (then "image_<index>").
-@param calibrated, images, pointIds, points, pointSigmas, report the outputs of adjustBundle().
+@param calibrated, images, pointIds, points, pointSigmas, report the outputs of adjustBundle();
+a NaN or infinite value of an image (R, centre, angles, their sigmas, rmsError) or of the report
+(sigma0, rmsError, initialRmsError, controlRms, seconds, pointRms, cameraSigmas) is refused
+(StsBadArg naming the field, e.g. `report.sigma0`, and the value): the file holds finite numbers.
 */
 CV_EXPORTS_W void writeBundleResult(const String& filename, const std::vector<String>& imageNames,
                                     const std::vector<InteriorOrientation>& calibrated,

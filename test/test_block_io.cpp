@@ -453,6 +453,80 @@ TEST(BlockIo, WriteBlockRejectsBadArgumentsByName)
                  cv::Exception);
 }
 
+// writeBlock refuses every camera that readBlock refuses (one check, blockio::checkCamera), naming
+// the camera and the field; readBlock refuses the same values in a file, naming the key.
+TEST(BlockIo, WriteBlockRefusesTheCamerasReadBlockRefuses)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 1, false);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    struct Case
+    {
+        const char* label;
+        void (*spoil)(rs::BlockCamera&, double);
+        const char* field;
+    };
+    const std::vector<Case> cases = {
+        {"principal distance 0", [](rs::BlockCamera& k, double) { k.principalDistance = 0; },
+         "principalDistance"},
+        {"principal distance < 0", [](rs::BlockCamera& k, double) { k.principalDistance = -4.5; },
+         "principalDistance"},
+        {"principal distance 1e300",
+         [](rs::BlockCamera& k, double) { k.principalDistance = 1e300; }, "principalDistance"},
+        {"principal distance NaN", [](rs::BlockCamera& k, double v) { k.principalDistance = v; },
+         "principalDistance"},
+        {"image size 0", [](rs::BlockCamera& k, double) { k.imageSize = cv::Size(0, 0); },
+         "imageSize"},
+        {"image size < 0", [](rs::BlockCamera& k, double) { k.imageSize = cv::Size(-5, 800); },
+         "imageSize"},
+        {"pixel size (0, 0.005)",
+         [](rs::BlockCamera& k, double) { k.pixelSize = cv::Vec2d(0, 0.005); }, "pixelSize"},
+        {"pixel size NaN", [](rs::BlockCamera& k, double v) { k.pixelSize = cv::Vec2d(v, v); },
+         "pixelSize"},
+        {"principal point NaN", [](rs::BlockCamera& k, double v) { k.principalPoint.x = v; },
+         "principalPoint"},
+    };
+    for (const Case& c : cases)
+    {
+        SCOPED_TRACE(c.label);
+        std::vector<rs::BlockCamera> cams(3, b.cameras[0]);
+        c.spoil(cams[2], nan);
+        const std::string path = dir.file("w.yml");
+        std::remove(path.c_str());
+        try
+        {
+            rs::writeBlock(path, b.observations, cams, b.control, b.names);
+            ADD_FAILURE() << "no exception";
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            EXPECT_NE(e.msg.find(std::string("'cameras[2].") + c.field + "'"), std::string::npos)
+                << e.msg;
+        }
+        EXPECT_FALSE(fs::exists(path)) << "a file was written";
+    }
+    // The reader's side of the same check, on hand-written files.
+    const std::string tail = "images: [ 'p' ]\nobservations: [ [ 0, 1, 2, 3 ] ]\n";
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"  image_size: [ 100, 80 ]\n  principal_distance_px: 1e300\n",
+         "'camera.principal_distance_px'"},
+        {"  image_size: [ 100, 80 ]\n  principal_distance_px: 0\n",
+         "'camera.principal_distance_px'"},
+        {"  image_size: [ 0, 80 ]\n  principal_distance_px: 90\n", "'camera.image_size'"},
+        {"  image_size: [ 100, 80 ]\n  pixel_size_mm: [ 1e300, 1e300 ]\n"
+         "  principal_distance_mm: 4.5\n",
+         "'camera.pixel_size_mm'"},
+    };
+    for (const auto& f : files)
+    {
+        SCOPED_TRACE(f.first);
+        const std::string msg =
+            readError(dir, "camera.yml", "%YAML:1.0\n---\ncamera:\n" + f.first + tail);
+        EXPECT_NE(msg.find(f.second), std::string::npos) << msg;
+    }
+}
+
 // ---- the result file ---------------------------------------------------------------------------
 
 TEST(BlockIo, ResultFileRoundTripsThroughYamlAndJson)

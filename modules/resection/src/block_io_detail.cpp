@@ -348,8 +348,10 @@ Vec2d pixelSizeOf(const FileNode& n, const Ctx& c, const std::string& key, const
     {
         const std::string sk = sub(key, "sensor_size_mm");
         readNumbers(n["sensor_size_mm"], c, sk, 2);
-        fromSensor = Vec2d(readPositive(n["sensor_size_mm"][0], c, sub(sk, 0)) / size.width,
-                           readPositive(n["sensor_size_mm"][1], c, sub(sk, 1)) / size.height);
+        const Vec2d sensor(readPositive(n["sensor_size_mm"][0], c, sub(sk, 0)),
+                           readPositive(n["sensor_size_mm"][1], c, sub(sk, 1)));
+        if (size.width > 0 && size.height > 0)  // else checkCamera() names the image size
+            fromSensor = Vec2d(sensor[0] / size.width, sensor[1] / size.height);
     }
     if (pixel[0] > 0 && fromSensor[0] > 0)
         for (int k = 0; k < 2; ++k)
@@ -363,6 +365,35 @@ Vec2d pixelSizeOf(const FileNode& n, const Ctx& c, const std::string& key, const
 
 }  // namespace
 
+CameraKeys CameraKeys::ofArgument(const std::string& camera)
+{
+    return {sub(camera, "imageSize"), sub(camera, "pixelSize"), sub(camera, "principalDistance"),
+            sub(camera, "principalPoint")};
+}
+
+void checkCamera(const BlockCamera& cam, const Ctx& c, const CameraKeys& keys)
+{
+    if (cam.imageSize.width <= 0 || cam.imageSize.height <= 0)
+        c.fail(keys.imageSize, format("[%d, %d]: width and height must be positive",
+                                      cam.imageSize.width, cam.imageSize.height));
+    const Vec2d& px = cam.pixelSize;
+    if (!(px[0] == 0 && px[1] == 0) && !(px[0] > 0 && px[1] > 0 && px[0] <= detail::kMaxMagnitude &&
+                                         px[1] <= detail::kMaxMagnitude))
+        c.fail(keys.pixelSize, format("[%.17g, %.17g] mm: both positive and at most 1e150 are "
+                                      "needed (or [0, 0]: a principal distance in pixels)",
+                                      px[0], px[1]));
+    const double f = cam.principalDistance;
+    if (!(f >= detail::kMinFocal && f <= detail::kMaxMagnitude))
+        c.fail(keys.principalDistance,
+               format("%.17g: a principal distance in [1e-150, 1e150] is needed", f));
+    const Point2d& pp = cam.principalPoint;
+    if (pp != kCentreMarker &&
+        !(std::abs(pp.x) < kPrincipalPointLimit && std::abs(pp.y) < kPrincipalPointLimit))
+        c.fail(keys.principalPoint, format("[%.17g, %.17g]: a pixel position within 1e9 is needed "
+                                           "(or [-1, -1]: the image centre)",
+                                           pp.x, pp.y));
+}
+
 BlockCamera readCamera(const FileNode& n, const Ctx& c, const std::string& key)
 {
     if (!n.isMap())
@@ -370,31 +401,24 @@ BlockCamera readCamera(const FileNode& n, const Ctx& c, const std::string& key)
                "expected a camera map (image_size, a principal distance), found " + describe(n));
     const std::string sk = sub(key, "image_size");
     const std::vector<int> size = readInts(n["image_size"], c, sk, 2);
-    if (size[0] <= 0 || size[1] <= 0)
-        c.fail(sk, format("[%d, %d]: width and height must be positive", size[0], size[1]));
     BlockCamera cam;
     cam.imageSize = Size(size[0], size[1]);
     bool inMm = false;
     const std::string fk = focalKey(n, c, key, inMm);
-    cam.principalDistance = readPositive(n[fk], c, sub(key, fk.c_str()));
-    cam.pixelSize = Vec2d(0, 0);
-    if (inMm)
-    {
-        cam.pixelSize = pixelSizeOf(n, c, key, cam.imageSize);
-        if (!(cam.pixelSize[0] > 0))
-            c.fail(sub(key, fk.c_str()),
-                   "a principal distance in mm needs pixel_size_mm or "
-                   "sensor_size_mm (else give principal_distance_px)");
-    }
+    cam.principalDistance = readNumber(n[fk], c, sub(key, fk.c_str()));
+    cam.pixelSize = inMm ? pixelSizeOf(n, c, key, cam.imageSize) : Vec2d(0, 0);
+    const std::string pk = sub(key, "principal_point_px");
     if (!n["principal_point_px"].empty())
     {
-        const std::string pk = sub(key, "principal_point_px");
         const std::vector<double> pp = readNumbers(n["principal_point_px"], c, pk, 2);
-        if (!(std::abs(pp[0]) < kPrincipalPointLimit && std::abs(pp[1]) < kPrincipalPointLimit))
-            c.fail(pk,
-                   format("[%.17g, %.17g]: a pixel position within 1e9 is needed", pp[0], pp[1]));
         cam.principalPoint = Point2d(pp[0], pp[1]);
     }
+    const char* pixelKey = n["pixel_size_mm"].empty() ? "sensor_size_mm" : "pixel_size_mm";
+    checkCamera(cam, c, {sk, sub(key, pixelKey), sub(key, fk.c_str()), pk});
+    if (inMm && !(cam.pixelSize[0] > 0))
+        c.fail(sub(key, fk.c_str()),
+               "a principal distance in mm needs pixel_size_mm or "
+               "sensor_size_mm (else give principal_distance_px)");
     return cam;
 }
 
@@ -442,23 +466,15 @@ std::vector<int> distinctCameras(const std::vector<BlockCamera>& cameras, int im
     return index;
 }
 
-// One camera for all or one each; every principal point (-1, -1) or a pixel position within 1e9
-// (what readBlock accepts, so that a written file reads back).
+// One camera for all or one each, each one what readBlock accepts (checkCamera), so that a
+// written file reads back.
 void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, const Ctx& c)
 {
     if (cameras.size() != 1 && static_cast<int>(cameras.size()) != imageCount)
         c.fail("cameras", format("%d cameras for %d photographs: give one for all or one each",
                                  static_cast<int>(cameras.size()), imageCount));
     for (size_t k = 0; k < cameras.size(); ++k)
-    {
-        const Point2d& pp = cameras[k].principalPoint;
-        if (pp != kCentreMarker &&
-            !(std::abs(pp.x) < kPrincipalPointLimit && std::abs(pp.y) < kPrincipalPointLimit))
-            c.fail(format("cameras[%d].principalPoint", static_cast<int>(k)),
-                   format("(%g, %g) is not a pixel position within 1e9 (or (-1, -1): the "
-                          "image centre)",
-                          pp.x, pp.y));
-    }
+        checkCamera(cameras[k], c, CameraKeys::ofArgument(sub("cameras", static_cast<int>(k))));
 }
 
 // ---- files and names ------------------------------------------------------------------------

@@ -86,13 +86,26 @@ Mat optionalTable(InputArray a, const Ctx& c, const char* name);
 
 // ---- cameras --------------------------------------------------------------------------------
 
+//! The names of the fields of a camera in the messages of checkCamera(): the keys of the file
+//! (readBlock) or the BlockCamera fields of an argument (writeBlock, writeColmapModel).
+struct CameraKeys
+{
+    std::string imageSize, pixelSize, principalDistance, principalPoint;
+    static CameraKeys ofArgument(const std::string& camera);  //!< "cameras[k].imageSize", ...
+};
+/** The one check of a camera, of readBlock (on what it read) and of the writers (so that what
+they write reads back): image size positive; pixel size (0, 0) (a principal distance in pixels) or
+both positive, at most 1e150; principal distance in [1e-150, 1e150] (the rules of resection.hpp);
+principal point (-1, -1) (the image centre) or within 1e9 pixels. Every value finite. */
+void checkCamera(const BlockCamera& cam, const Ctx& c, const CameraKeys& keys);
+//! A camera map of the block file, checked by checkCamera().
 BlockCamera readCamera(const FileNode& n, const Ctx& c, const std::string& key);
 void writeCamera(FileStorage& fs, const BlockCamera& cam);
 bool sameCamera(const BlockCamera& a, const BlockCamera& b);
 //! Indices of the distinct cameras (first appearance) of each photograph, and the distinct ones.
 std::vector<int> distinctCameras(const std::vector<BlockCamera>& cameras, int imageCount,
                                  std::vector<BlockCamera>& distinct);
-//! One camera for all or one each; principal points (-1, -1) or within kPrincipalPointLimit.
+//! One camera for all or one each, each passing checkCamera() ("cameras[k].<field>").
 void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, const Ctx& c);
 
 // ---- files and names ------------------------------------------------------------------------

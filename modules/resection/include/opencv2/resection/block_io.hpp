@@ -33,7 +33,8 @@ namespace resection {
 indices checked in [0, number of images), point ids integers, every value finite, no image and
 point twice.
 @param cameras one BlockCamera when the file has one camera for all photographs (`camera`, or a
-`cameras` sequence of one), else one per photograph (index = image index).
+`cameras` sequence of one), else one per photograph (index = image index); each one checked as
+writeBlock() checks its cameras (principal distance in [1e-150, 1e150], ...).
 @param controlPoints M x 4 CV_64F rows (id, X, Y, Z), or empty when the file has none.
 @param imageNames the names of the photographs (index = image index).
 @param options BlockOptions() overridden by the keys of the file's `options` map (unknown keys are
@@ -47,7 +48,11 @@ CV_EXPORTS_W void readBlock(const String& filename, CV_OUT Mat& observations,
 
 @param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).
 @param observations N x 4 (or N x 1 4-channel) rows (image index, point id, x, y), CV_32F/CV_64F.
-@param cameras one for all photographs, or one per photograph (identical ones are written once).
+@param cameras one for all photographs, or one per photograph (identical ones are written once);
+each checked as readBlock() checks a camera of the file, naming the camera and the field
+(`cameras[k].principalDistance`): imageSize positive, pixelSize (0, 0) (a principal distance in
+pixels) or both positive and at most 1e150, principalDistance in [1e-150, 1e150], principalPoint
+(-1, -1) (the image centre) or within 1e9 pixels.
 @param controlPoints M x 4 rows (id, X, Y, Z), or empty.
 @param imageNames one name per photograph; the number of photographs.
 @param options written in full as the `options` map.
@@ -104,7 +109,8 @@ CV_EXPORTS_W void readBlockResult(const String& filename, CV_OUT std::vector<Str
 
 @param directory output directory.
 @param observations the orientBlock() input (N x 4 rows image index, point id, x, y).
-@param cameras the orientBlock() input (one for all or one per photograph).
+@param cameras the orientBlock() input (one for all or one per photograph), checked as by
+writeBlock().
 @param imageNames one name per photograph, or empty (then "image_<index>").
 @param images, pointIds, points the outputs of orientBlock().
 @param inlierThreshold pixels; observations farther from their reprojection are not in the tracks;

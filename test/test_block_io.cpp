@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -690,6 +691,78 @@ TEST(BlockIo, WriteBlockResultRefusesNonFiniteValues)
     r = rs::BlockReport();
     r.connectionRms = {-1, 0.5, inf};
     EXPECT_NE(message(b.images, r).find("'report.connectionRms'"), std::string::npos);
+}
+
+// cv::FileStorage writes XML to a .xml name, which the readers cannot read back: every reader and
+// writer refuses such a name (and the readers a file of XML content) with StsBadArg naming it.
+TEST(BlockIo, XmlFileNamesAreRefusedByName)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 6, false);
+    cv::Mat obs, control, ids, points, rays;
+    std::vector<rs::BlockCamera> cams;
+    std::vector<cv::String> names;
+    std::vector<rs::BlockImage> images;
+    rs::BlockOptions o;
+    rs::BlockReport r;
+    for (const char* name : {"b.xml", "b.XML", "b.xml.gz", "b.Xml.GZ"})
+    {
+        SCOPED_TRACE(name);
+        const std::string path = dir.file(name);
+        const std::vector<std::function<void()>> calls = {
+            [&] { rs::writeBlock(path, b.observations, b.cameras, b.control, b.names); },
+            [&] {
+                rs::writeBlockResult(path, b.names, b.images, b.ids, b.points, cv::noArray(), r);
+            },
+            [&] { rs::readBlock(path, obs, cams, control, names, o); },
+            [&] { rs::readBlockResult(path, names, images, ids, points, rays, r); },
+        };
+        for (const auto& call : calls)
+        {
+            try
+            {
+                call();
+                ADD_FAILURE() << "no exception";
+            }
+            catch (const cv::Exception& e)
+            {
+                EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+                EXPECT_NE(e.msg.find("'filename'"), std::string::npos) << e.msg;
+                EXPECT_NE(e.msg.find(path), std::string::npos) << e.msg;
+                EXPECT_NE(e.msg.find("is not supported: use .yml, .yaml or .json"),
+                          std::string::npos)
+                    << e.msg;
+            }
+            EXPECT_FALSE(fs::exists(path)) << "a file was written";
+        }
+    }
+    // XML content under a YAML name: refused by the readers, naming the file.
+    const std::string path = dir.file("xml-inside.yml");
+    {
+        cv::FileStorage f(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_XML);
+        f << "images"
+          << "["
+          << "p"
+          << "]";
+    }
+    ASSERT_NE(slurp(path).find("<?xml"), std::string::npos);
+    for (int k = 0; k < 2; ++k)
+    {
+        try
+        {
+            if (k == 0)
+                rs::readBlock(path, obs, cams, control, names, o);
+            else
+                rs::readBlockResult(path, names, images, ids, points, rays, r);
+            ADD_FAILURE() << "no exception";
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+            EXPECT_NE(e.msg.find(path), std::string::npos) << e.msg;
+            EXPECT_NE(e.msg.find("XML"), std::string::npos) << e.msg;
+        }
+    }
 }
 
 // ---- the COLMAP model --------------------------------------------------------------------------

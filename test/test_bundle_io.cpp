@@ -335,6 +335,29 @@ TEST(BundleIo, NonFiniteReportFieldsAreRefusedByName)
     EXPECT_NE(m.find("image_2"), std::string::npos) << m;
 }
 
+// cv::FileStorage would write XML to a .xml name: refused, as by the writers of block_io.hpp.
+TEST(BundleIo, XmlFileNamesAreRefusedByName)
+{
+    const AdjustedBlock& a = adjusted();
+    TempDir dir;
+    for (const char* name : {"r.xml", "r.xml.gz"})
+    {
+        const std::string path = dir.file(name);
+        try
+        {
+            writeBundleResult(path, {}, a.cal, a.images, a.ids, a.points, a.sigmas, a.report);
+            ADD_FAILURE() << "no exception for " << name;
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+            EXPECT_NE(e.msg.find("'filename'"), std::string::npos) << e.msg;
+            EXPECT_NE(e.msg.find(".xml is not supported"), std::string::npos) << e.msg;
+        }
+        EXPECT_TRUE(slurp(path).empty()) << "a file was written: " << name;
+    }
+}
+
 TEST(BundleCli, AdjustSyntheticBlockEndToEnd)
 {
 #ifndef RESECTION_BLOCK_APP

@@ -99,6 +99,8 @@ std::string pickFileName(Tape& t, Call& c, bool& plain)
     c.note(std::string("file '") + (k == 8 ? "x{300}.yml" : names[k]) + "'");
     if (k >= 5 && k <= 8)
         c.bad(BAD_NAME, "a file that cannot be written");
+    if (k == 3)  // cv::FileStorage would write XML, which the readers do not read back
+        c.bad(BAD_NAME, ".xml is not supported");
     if (k == 5)
         return "";
     return k == 7 ? scratchDir() : scratchDir() + "/" + name;

@@ -23,10 +23,10 @@ namespace rfuzz {
 //! forked runners of the driver share their supervisor's).
 const std::string& scratchDir();
 
-/** A file name in scratchDir() for a writer: `.yml` (most), `.json`, `.yaml`, `.xml`, `.json.gz`;
-hostile: "", a file in a missing directory, the scratch directory itself, 300 characters (marked
-BAD_NAME), a name with white space and quotes. Notes the choice; `plain` is true for the five
-ordinary ones. */
+/** A file name in scratchDir() for a writer: `.yml` (most), `.json`, `.yaml`, `.xml` (refused by
+the writers: marked BAD_NAME), `.json.gz`; hostile: "", a file in a missing directory, the scratch
+directory itself, 300 characters (marked BAD_NAME), a name with white space and quotes. Notes the
+choice; `plain` is true for the five ordinary ones. */
 std::string pickFileName(Tape& t, Call& c, bool& plain);
 
 /** A directory for a COLMAP writer: a fresh one (most), an existing one, a nested missing one;

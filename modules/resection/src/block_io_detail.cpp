@@ -5,7 +5,9 @@
 #include "block_io_detail.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <utility>
@@ -479,9 +481,53 @@ void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, c
 
 // ---- files and names ------------------------------------------------------------------------
 
+namespace {
+
+// cv::FileStorage's choice of XML for writing (persistence.cpp, FORMAT_AUTO): the name without
+// its "?parameters" (none when it holds a newline), its last dot, or the one before when that
+// is ".gz"; XML when it starts with ".xml", in any case.
+bool writesXml(const String& filename)
+{
+    std::string name = filename;
+    const size_t query = name.rfind('?');
+    if (name.find('\n') == std::string::npos && query != std::string::npos)
+        name.erase(query);
+    const auto caseEqual = [](const std::string& s, size_t at, const char* what, size_t n) {
+        if (at == std::string::npos || s.size() - at < n)
+            return false;
+        for (size_t i = 0; i < n; ++i)
+            if (std::tolower(static_cast<unsigned char>(s[at + i])) != what[i])
+                return false;
+        return true;
+    };
+    size_t dot = name.rfind('.');
+    if (dot != std::string::npos && name.size() - dot == 3 && caseEqual(name, dot, ".gz", 3) &&
+        dot > 0 && name.rfind('.', dot - 1) != std::string::npos)
+        dot = name.rfind('.', dot - 1);
+    return caseEqual(name, dot, ".xml", 4);
+}
+
+[[noreturn]] void refuseXml(const String& filename, const char* function)
+{
+    Ctx{format("%s: argument", function)}.fail(
+        "filename", format("'%s': .xml is not supported: use .yml, .yaml or .json (optionally "
+                           "with .gz); cv::FileStorage would write XML, which the readers do not "
+                           "read back",
+                           filename.c_str()));
+}
+
+}  // namespace
+
+void checkFileName(const String& filename, const char* function)
+{
+    if (writesXml(filename))
+        refuseXml(filename, function);
+}
+
 // Opens for reading; a parse error or a missing file is reported with the file name.
 void openRead(FileStorage& fs, const String& filename, const char* function)
 {
+    checkFileName(filename, function);
     try
     {
         fs.open(filename, FileStorage::READ);
@@ -495,13 +541,25 @@ void openRead(FileStorage& fs, const String& filename, const char* function)
     if (!fs.isOpened())
         CV_Error(Error::StsError,
                  format("%s: cannot open the file '%s'", function, filename.c_str()));
+    if (fs.getFormat() == FileStorage::FORMAT_XML)
+        CV_Error(Error::StsBadArg,
+                 format("%s: file '%s' holds XML, which is not supported: YAML or JSON is needed "
+                        "(write it as .yml, .yaml or .json)",
+                        function, filename.c_str()));
 }
 
 void openWrite(FileStorage& fs, const String& filename, const char* function)
 {
+    checkFileName(filename, function);
     if (!fs.open(filename, FileStorage::WRITE))
         CV_Error(Error::StsError,
                  format("%s: cannot write the file '%s'", function, filename.c_str()));
+    if (fs.getFormat() == FileStorage::FORMAT_XML)  // should checkFileName() miss a rule of OpenCV
+    {
+        fs.release();
+        std::remove(filename.c_str());
+        refuseXml(filename, function);
+    }
 }
 
 std::string imageName(const std::vector<String>& names, int i)

@@ -110,8 +110,16 @@ void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, c
 
 // ---- files and names ------------------------------------------------------------------------
 
-//! Opens for reading; a parse error or a missing file is reported with the file name.
+/** Throws StsBadArg naming `function`, the argument `filename` and its value when cv::FileStorage
+would write XML to that name (`.xml`, or `.xml.gz`, in any case: its rule): the readers read
+YAML and JSON only (an empty sequence of XML reads as a missing key, a sequence of one as a number),
+so the files of block_io.hpp and bundle_io.hpp are YAML (`.yml`, `.yaml`, or any other name) or
+JSON (`.json`), also gzipped (`.gz`). */
+void checkFileName(const String& filename, const char* function);
+/** Opens for reading; checkFileName() first; a parse error or a missing file is reported with the
+file name, a file of XML content is refused (StsBadArg). */
 void openRead(FileStorage& fs, const String& filename, const char* function);
+//! Opens for writing: checkFileName() first; a file that cannot be written is reported.
 void openWrite(FileStorage& fs, const String& filename, const char* function);
 //! names[i], or "image_<i>" when no names are given.
 std::string imageName(const std::vector<String>& names, int i);

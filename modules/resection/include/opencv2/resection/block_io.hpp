@@ -2,14 +2,18 @@
 // Copyright 2026 The resection authors.
 // Files of the block orientation (doc/block_io.md has every key, unit and convention):
 //  - the block file (input): cv::FileStorage YAML or JSON (chosen by the file name, as
-//    cv::FileStorage does), keys `camera` or `cameras`, `images`, `observations`, optional
+//    cv::FileStorage does; a `.xml` name is refused: XML is not read back), keys `camera` or
+//    `cameras`, `images`, `observations`, optional
 //    `control_points` and `options`; observations in pixels, origin at the top-left corner of the
 //    image (the outer corner of its top-left pixel, so that pixel's centre is (0.5, 0.5)), x right,
 //    y down, as block.hpp states;
 //  - the result file (output of orientBlock): `images`, `points`, `report`, readable names;
 //  - the COLMAP text model (cameras.txt, images.txt, points3D.txt) of the oriented photographs.
 // Every function throws cv::Exception (StsBadArg, StsParseError, StsError) naming the file, the key
-// and the offending value.
+// and the offending value. File names: `.yml`, `.yaml` (or any other name) YAML, `.json` JSON, both
+// also with `.gz`; a name to which cv::FileStorage would write XML (`.xml`, `.xml.gz`, in any case)
+// is refused by the readers and the writers with StsBadArg ("filename: '<name>': .xml is not
+// supported: use .yml, .yaml or .json"), and the readers refuse a file of XML content.
 #ifndef OPENCV_RESECTION_BLOCK_IO_HPP
 #define OPENCV_RESECTION_BLOCK_IO_HPP
 
@@ -27,8 +31,8 @@ namespace resection {
 
 /** @brief Reads a block file (cv::FileStorage YAML/JSON, schema of doc/block_io.md).
 
-@param filename the block file; `.json` (or `.json.gz`) is read as JSON, anything else as YAML/XML
-(cv::FileStorage's rule).
+@param filename the block file, YAML or JSON (cv::FileStorage recognises them by their content); a
+`.xml` / `.xml.gz` name (any case) or a file of XML content is refused (StsBadArg).
 @param observations N x 4 CV_64F rows (image index, point id, x, y), pixels, in file order; image
 indices checked in [0, number of images), point ids integers, every value finite, no image and
 point twice.
@@ -46,7 +50,8 @@ CV_EXPORTS_W void readBlock(const String& filename, CV_OUT Mat& observations,
 
 /** @brief Writes a block file that readBlock() reads back unchanged (every option is written).
 
-@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).
+@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule); a `.xml` /
+`.xml.gz` name (any case), to which cv::FileStorage would write XML, is refused (StsBadArg).
 @param observations N x 4 (or N x 1 4-channel) rows (image index, point id, x, y), CV_32F/CV_64F.
 @param cameras one for all photographs, or one per photograph (identical ones are written once);
 each checked as readBlock() checks a camera of the file, naming the camera and the field
@@ -68,7 +73,8 @@ CV_EXPORTS_W void writeBlock(const String& filename, InputArray observations,
 angle_order by name, route by name, partner, rms_px, observations, inliers, reason); `points`: an
 opencv-matrix of rows (id, X, Y, Z, rays); `report`: every BlockReport field (datum by name).
 
-@param filename `.json` writes JSON, anything else YAML.
+@param filename `.json` writes JSON, anything else YAML; a `.xml` / `.xml.gz` name is refused
+(StsBadArg), as by writeBlock().
 @param imageNames one name per photograph, or empty (then "image_<index>").
 @param images the output of orientBlock(); a NaN or infinite R, centre, angles or rmsError is
 refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value).
@@ -83,7 +89,7 @@ CV_EXPORTS_W void writeBlockResult(const String& filename, const std::vector<Str
 /** @brief Reads a file of writeBlockResult() back (the inverse: every value as written, to the
 last bit, but the angles, which are stored in degrees and come back within about 1e-15 rad).
 
-@param filename the result file.
+@param filename the result file (a `.xml` / `.xml.gz` name, or XML content, is refused).
 @param imageNames, images, pointIds (CV_32S), points (N x 3 CV_64F), rays (CV_32S), report as
 written; a file without points gives empty pointIds, points and rays.
 */

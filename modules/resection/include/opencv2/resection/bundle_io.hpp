@@ -31,7 +31,10 @@ rms_px, observations, outliers; `points`: an opencv-matrix of rows (id, X, Y, Z,
 rms_px);
 `report`: every BundleReport field (sigma0_px, rms_px, iterations, seconds, datum by name, ...).
 
-@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).
+@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule); a `.xml` /
+`.xml.gz` name (any case), to which cv::FileStorage would write XML, is refused with StsBadArg
+("filename: '<name>': .xml is not supported: use .yml, .yaml or .json"), as by the writers of
+block_io.hpp.
 @param imageNames one name per photograph, or empty (then "image_<index>").
 @param calibrated, images, pointIds, points, pointSigmas, report the outputs of adjustBundle();
 a NaN or infinite value of an image (R, centre, angles, their sigmas, rmsError) or of the report

@@ -483,28 +483,35 @@ void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, c
 
 namespace {
 
-// cv::FileStorage's choice of XML for writing (persistence.cpp, FORMAT_AUTO): the name without
-// its "?parameters" (none when it holds a newline), its last dot, or the one before when that
-// is ".gz"; XML when it starts with ".xml", in any case.
+// cv::FileStorage's choice of XML for writing (persistence.cpp of OpenCV 4.6, FORMAT_AUTO): the
+// name without its "?parameters" (none when it holds a newline) and without a compression
+// suffix ".gz" or ".gz<digit>"; then its last suffix, or the last two when the last is ".gz" (any
+// case); XML when that is ".xml" or ".xml.gz", in any case. openWrite() checks the format
+// cv::FileStorage chose too.
 bool writesXml(const String& filename)
 {
     std::string name = filename;
     const size_t query = name.rfind('?');
     if (name.find('\n') == std::string::npos && query != std::string::npos)
         name.erase(query);
-    const auto caseEqual = [](const std::string& s, size_t at, const char* what, size_t n) {
-        if (at == std::string::npos || s.size() - at < n)
-            return false;
-        for (size_t i = 0; i < n; ++i)
-            if (std::tolower(static_cast<unsigned char>(s[at + i])) != what[i])
-                return false;
-        return true;
+    const auto lower = [](std::string s) {
+        for (char& ch : s)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return s;
     };
     size_t dot = name.rfind('.');
-    if (dot != std::string::npos && name.size() - dot == 3 && caseEqual(name, dot, ".gz", 3) &&
-        dot > 0 && name.rfind('.', dot - 1) != std::string::npos)
+    if (dot != std::string::npos && name.compare(dot, 3, ".gz") == 0 &&
+        (name.size() == dot + 3 ||
+         (name.size() == dot + 4 && std::isdigit(static_cast<unsigned char>(name[dot + 3])))))
+        name.erase(dot + 3);  // ".gz<digit>": the digit is the compression level
+    dot = name.rfind('.');
+    if (dot != std::string::npos && dot > 0 && lower(name.substr(dot)) == ".gz" &&
+        name.rfind('.', dot - 1) != std::string::npos)
         dot = name.rfind('.', dot - 1);
-    return caseEqual(name, dot, ".xml", 4);
+    if (dot == std::string::npos)
+        return false;
+    const std::string suffix = lower(name.substr(dot));
+    return suffix == ".xml" || suffix == ".xml.gz";
 }
 
 [[noreturn]] void refuseXml(const String& filename, const char* function)

@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -453,6 +454,80 @@ TEST(BlockIo, WriteBlockRejectsBadArgumentsByName)
                  cv::Exception);
 }
 
+// writeBlock refuses every camera that readBlock refuses (one check, blockio::checkCamera), naming
+// the camera and the field; readBlock refuses the same values in a file, naming the key.
+TEST(BlockIo, WriteBlockRefusesTheCamerasReadBlockRefuses)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 1, false);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    struct Case
+    {
+        const char* label;
+        void (*spoil)(rs::BlockCamera&, double);
+        const char* field;
+    };
+    const std::vector<Case> cases = {
+        {"principal distance 0", [](rs::BlockCamera& k, double) { k.principalDistance = 0; },
+         "principalDistance"},
+        {"principal distance < 0", [](rs::BlockCamera& k, double) { k.principalDistance = -4.5; },
+         "principalDistance"},
+        {"principal distance 1e300",
+         [](rs::BlockCamera& k, double) { k.principalDistance = 1e300; }, "principalDistance"},
+        {"principal distance NaN", [](rs::BlockCamera& k, double v) { k.principalDistance = v; },
+         "principalDistance"},
+        {"image size 0", [](rs::BlockCamera& k, double) { k.imageSize = cv::Size(0, 0); },
+         "imageSize"},
+        {"image size < 0", [](rs::BlockCamera& k, double) { k.imageSize = cv::Size(-5, 800); },
+         "imageSize"},
+        {"pixel size (0, 0.005)",
+         [](rs::BlockCamera& k, double) { k.pixelSize = cv::Vec2d(0, 0.005); }, "pixelSize"},
+        {"pixel size NaN", [](rs::BlockCamera& k, double v) { k.pixelSize = cv::Vec2d(v, v); },
+         "pixelSize"},
+        {"principal point NaN", [](rs::BlockCamera& k, double v) { k.principalPoint.x = v; },
+         "principalPoint"},
+    };
+    for (const Case& c : cases)
+    {
+        SCOPED_TRACE(c.label);
+        std::vector<rs::BlockCamera> cams(3, b.cameras[0]);
+        c.spoil(cams[2], nan);
+        const std::string path = dir.file("w.yml");
+        std::remove(path.c_str());
+        try
+        {
+            rs::writeBlock(path, b.observations, cams, b.control, b.names);
+            ADD_FAILURE() << "no exception";
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            EXPECT_NE(e.msg.find(std::string("'cameras[2].") + c.field + "'"), std::string::npos)
+                << e.msg;
+        }
+        EXPECT_FALSE(fs::exists(path)) << "a file was written";
+    }
+    // The reader's side of the same check, on hand-written files.
+    const std::string tail = "images: [ 'p' ]\nobservations: [ [ 0, 1, 2, 3 ] ]\n";
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"  image_size: [ 100, 80 ]\n  principal_distance_px: 1e300\n",
+         "'camera.principal_distance_px'"},
+        {"  image_size: [ 100, 80 ]\n  principal_distance_px: 0\n",
+         "'camera.principal_distance_px'"},
+        {"  image_size: [ 0, 80 ]\n  principal_distance_px: 90\n", "'camera.image_size'"},
+        {"  image_size: [ 100, 80 ]\n  pixel_size_mm: [ 1e300, 1e300 ]\n"
+         "  principal_distance_mm: 4.5\n",
+         "'camera.pixel_size_mm'"},
+    };
+    for (const auto& f : files)
+    {
+        SCOPED_TRACE(f.first);
+        const std::string msg =
+            readError(dir, "camera.yml", "%YAML:1.0\n---\ncamera:\n" + f.first + tail);
+        EXPECT_NE(msg.find(f.second), std::string::npos) << msg;
+    }
+}
+
 // ---- the result file ---------------------------------------------------------------------------
 
 TEST(BlockIo, ResultFileRoundTripsThroughYamlAndJson)
@@ -528,6 +603,166 @@ TEST(BlockIo, ResultFileRoundTripsThroughYamlAndJson)
     for (const char* word : {"route: resection", "route: model_connection", "route: none",
                              "angle_order: kappa-omega-phi", "datum: control"})
         EXPECT_NE(text.find(word), std::string::npos) << word;
+}
+
+// A result without placed points (writeBlockResult writes `points: []`) reads back: no ids, no
+// points, no rays, in every output kind.
+TEST(BlockIo, ResultFileWithoutPointsRoundTrips)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 4, false);
+    rs::BlockReport r;
+    r.unplacedPoints = {10, 13};
+    for (const char* ext : {".yml", ".json"})
+    {
+        SCOPED_TRACE(ext);
+        const std::string path = dir.file(std::string("empty") + ext);
+        rs::writeBlockResult(path, b.names, b.images, cv::noArray(), cv::noArray(), cv::noArray(),
+                             r);
+        std::vector<cv::String> names;
+        std::vector<rs::BlockImage> images;
+        std::vector<int> ids = {7}, rays = {7};
+        cv::Mat points(2, 2, CV_8U);
+        rs::BlockReport rr;
+        rs::readBlockResult(path, names, images, ids, points, rays, rr);
+        EXPECT_EQ(names, b.names);
+        ASSERT_EQ(images.size(), b.images.size());
+        for (size_t i = 0; i < images.size(); ++i)
+        {
+            EXPECT_EQ(cv::norm(images[i].R - b.images[i].R, cv::NORM_INF), 0.0);
+            EXPECT_EQ(images[i].centre, b.images[i].centre);
+        }
+        EXPECT_TRUE(ids.empty());
+        EXPECT_TRUE(rays.empty());
+        EXPECT_TRUE(points.empty());
+        EXPECT_EQ(rr.unplacedPoints, r.unplacedPoints);
+        cv::Mat idsMat, pointsMat, raysMat;
+        rs::readBlockResult(path, names, images, idsMat, pointsMat, raysMat, rr);
+        EXPECT_TRUE(idsMat.empty());
+        EXPECT_TRUE(pointsMat.empty());
+        EXPECT_TRUE(raysMat.empty());
+    }
+}
+
+// writeBlockResult refuses what readBlockResult refuses: a NaN or infinite value of an image (R,
+// centre, angles, rmsError) or of the report, naming the image and the field.
+TEST(BlockIo, WriteBlockResultRefusesNonFiniteValues)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 5, false);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::string path = dir.file("bad.yml");
+    const auto message = [&](const std::vector<rs::BlockImage>& images, const rs::BlockReport& r) {
+        std::remove(path.c_str());
+        try
+        {
+            rs::writeBlockResult(path, b.names, images, b.ids, b.points, cv::noArray(), r);
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            EXPECT_FALSE(fs::exists(path)) << "a file was written";
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    std::vector<rs::BlockImage> images = b.images;
+    images[1].R(2, 1) = nan;
+    std::string m = message(images, rs::BlockReport());
+    EXPECT_NE(m.find("'images[1].R'"), std::string::npos) << m;
+    EXPECT_NE(m.find("IMG_0001.JPG"), std::string::npos) << m;
+    EXPECT_NE(m.find("nan"), std::string::npos) << m;
+    images = b.images;
+    images[2].centre[0] = -inf;
+    m = message(images, rs::BlockReport());
+    EXPECT_NE(m.find("'images[2].centre'"), std::string::npos) << m;
+    EXPECT_NE(m.find("IMG_0002.JPG"), std::string::npos) << m;
+    EXPECT_NE(m.find("-inf"), std::string::npos) << m;
+    images = b.images;
+    images[0].angles[2] = inf;
+    EXPECT_NE(message(images, rs::BlockReport()).find("'images[0].angles'"), std::string::npos);
+    images = b.images;
+    images[0].rmsError = nan;
+    EXPECT_NE(message(images, rs::BlockReport()).find("'images[0].rmsError'"), std::string::npos);
+    rs::BlockReport r;
+    r.imageRms = nan;
+    EXPECT_NE(message(b.images, r).find("'report.imageRms'"), std::string::npos);
+    r = rs::BlockReport();
+    r.connectionRms = {-1, 0.5, inf};
+    EXPECT_NE(message(b.images, r).find("'report.connectionRms'"), std::string::npos);
+}
+
+// cv::FileStorage writes XML to a .xml name, which the readers cannot read back: every reader and
+// writer refuses such a name (and the readers a file of XML content) with StsBadArg naming it.
+TEST(BlockIo, XmlFileNamesAreRefusedByName)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 6, false);
+    cv::Mat obs, control, ids, points, rays;
+    std::vector<rs::BlockCamera> cams;
+    std::vector<cv::String> names;
+    std::vector<rs::BlockImage> images;
+    rs::BlockOptions o;
+    rs::BlockReport r;
+    for (const char* name : {"b.xml", "b.XML", "b.xml.gz", "b.Xml.GZ"})
+    {
+        SCOPED_TRACE(name);
+        const std::string path = dir.file(name);
+        const std::vector<std::function<void()>> calls = {
+            [&] { rs::writeBlock(path, b.observations, b.cameras, b.control, b.names); },
+            [&] {
+                rs::writeBlockResult(path, b.names, b.images, b.ids, b.points, cv::noArray(), r);
+            },
+            [&] { rs::readBlock(path, obs, cams, control, names, o); },
+            [&] { rs::readBlockResult(path, names, images, ids, points, rays, r); },
+        };
+        for (const auto& call : calls)
+        {
+            try
+            {
+                call();
+                ADD_FAILURE() << "no exception";
+            }
+            catch (const cv::Exception& e)
+            {
+                EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+                EXPECT_NE(e.msg.find("'filename'"), std::string::npos) << e.msg;
+                EXPECT_NE(e.msg.find(path), std::string::npos) << e.msg;
+                EXPECT_NE(e.msg.find("is not supported: use .yml, .yaml or .json"),
+                          std::string::npos)
+                    << e.msg;
+            }
+            EXPECT_FALSE(fs::exists(path)) << "a file was written";
+        }
+    }
+    // XML content under a YAML name: refused by the readers, naming the file.
+    const std::string path = dir.file("xml-inside.yml");
+    {
+        cv::FileStorage f(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_XML);
+        f << "images"
+          << "["
+          << "p"
+          << "]";
+    }
+    ASSERT_NE(slurp(path).find("<?xml"), std::string::npos);
+    for (int k = 0; k < 2; ++k)
+    {
+        try
+        {
+            if (k == 0)
+                rs::readBlock(path, obs, cams, control, names, o);
+            else
+                rs::readBlockResult(path, names, images, ids, points, rays, r);
+            ADD_FAILURE() << "no exception";
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+            EXPECT_NE(e.msg.find(path), std::string::npos) << e.msg;
+            EXPECT_NE(e.msg.find("XML"), std::string::npos) << e.msg;
+        }
+    }
 }
 
 // ---- the COLMAP model --------------------------------------------------------------------------

@@ -54,6 +54,11 @@ std::string sub(const std::string& key, const char* child);  //!< "key.child"
 std::string sub(const std::string& key, int index);          //!< "key[index]"
 std::string describe(const FileNode& n);  //!< "the string \"abc\"", "a map", ... for messages
 
+//! Every one of the `count` values finite, else fails naming `key`, the element (when count > 1),
+//! the value and `of` (e.g. "of photograph 'IMG_1.JPG'") when it is given: what the readers refuse.
+void checkFinite(const Ctx& c, const std::string& key, const double* v, int count,
+                 const std::string& of = std::string());
+
 // ---- scalar readers: each throws naming the key and what was found ---------------------------
 
 double readNumber(const FileNode& n, const Ctx& c, const std::string& key);    //!< finite
@@ -81,19 +86,40 @@ Mat optionalTable(InputArray a, const Ctx& c, const char* name);
 
 // ---- cameras --------------------------------------------------------------------------------
 
+//! The names of the fields of a camera in the messages of checkCamera(): the keys of the file
+//! (readBlock) or the BlockCamera fields of an argument (writeBlock, writeColmapModel).
+struct CameraKeys
+{
+    std::string imageSize, pixelSize, principalDistance, principalPoint;
+    static CameraKeys ofArgument(const std::string& camera);  //!< "cameras[k].imageSize", ...
+};
+/** The one check of a camera, of readBlock (on what it read) and of the writers (so that what
+they write reads back): image size positive; pixel size (0, 0) (a principal distance in pixels) or
+both positive, at most 1e150; principal distance in [1e-150, 1e150] (the rules of resection.hpp);
+principal point (-1, -1) (the image centre) or within 1e9 pixels. Every value finite. */
+void checkCamera(const BlockCamera& cam, const Ctx& c, const CameraKeys& keys);
+//! A camera map of the block file, checked by checkCamera().
 BlockCamera readCamera(const FileNode& n, const Ctx& c, const std::string& key);
 void writeCamera(FileStorage& fs, const BlockCamera& cam);
 bool sameCamera(const BlockCamera& a, const BlockCamera& b);
 //! Indices of the distinct cameras (first appearance) of each photograph, and the distinct ones.
 std::vector<int> distinctCameras(const std::vector<BlockCamera>& cameras, int imageCount,
                                  std::vector<BlockCamera>& distinct);
-//! One camera for all or one each; principal points (-1, -1) or within kPrincipalPointLimit.
+//! One camera for all or one each, each passing checkCamera() ("cameras[k].<field>").
 void checkCameraCount(const std::vector<BlockCamera>& cameras, int imageCount, const Ctx& c);
 
 // ---- files and names ------------------------------------------------------------------------
 
-//! Opens for reading; a parse error or a missing file is reported with the file name.
+/** Throws StsBadArg naming `function`, the argument `filename` and its value when cv::FileStorage
+would write XML to that name (`.xml`, or `.xml.gz`, in any case: its rule): the readers read
+YAML and JSON only (an empty sequence of XML reads as a missing key, a sequence of one as a number),
+so the files of block_io.hpp and bundle_io.hpp are YAML (`.yml`, `.yaml`, or any other name) or
+JSON (`.json`), also gzipped (`.gz`). */
+void checkFileName(const String& filename, const char* function);
+/** Opens for reading; checkFileName() first; a parse error or a missing file is reported with the
+file name, a file of XML content is refused (StsBadArg). */
 void openRead(FileStorage& fs, const String& filename, const char* function);
+//! Opens for writing: checkFileName() first; a file that cannot be written is reported.
 void openWrite(FileStorage& fs, const String& filename, const char* function);
 //! names[i], or "image_<i>" when no names are given.
 std::string imageName(const std::vector<String>& names, int i);

@@ -2,14 +2,18 @@
 // Copyright 2026 The resection authors.
 // Files of the block orientation (doc/block_io.md has every key, unit and convention):
 //  - the block file (input): cv::FileStorage YAML or JSON (chosen by the file name, as
-//    cv::FileStorage does), keys `camera` or `cameras`, `images`, `observations`, optional
+//    cv::FileStorage does; a `.xml` name is refused: XML is not read back), keys `camera` or
+//    `cameras`, `images`, `observations`, optional
 //    `control_points` and `options`; observations in pixels, origin at the top-left corner of the
 //    image (the outer corner of its top-left pixel, so that pixel's centre is (0.5, 0.5)), x right,
 //    y down, as block.hpp states;
 //  - the result file (output of orientBlock): `images`, `points`, `report`, readable names;
 //  - the COLMAP text model (cameras.txt, images.txt, points3D.txt) of the oriented photographs.
 // Every function throws cv::Exception (StsBadArg, StsParseError, StsError) naming the file, the key
-// and the offending value.
+// and the offending value. File names: `.yml`, `.yaml` (or any other name) YAML, `.json` JSON, both
+// also with `.gz`; a name to which cv::FileStorage would write XML (`.xml`, `.xml.gz`, in any case)
+// is refused by the readers and the writers with StsBadArg ("filename: '<name>': .xml is not
+// supported: use .yml, .yaml or .json"), and the readers refuse a file of XML content.
 #ifndef OPENCV_RESECTION_BLOCK_IO_HPP
 #define OPENCV_RESECTION_BLOCK_IO_HPP
 
@@ -27,13 +31,14 @@ namespace resection {
 
 /** @brief Reads a block file (cv::FileStorage YAML/JSON, schema of doc/block_io.md).
 
-@param filename the block file; `.json` (or `.json.gz`) is read as JSON, anything else as YAML/XML
-(cv::FileStorage's rule).
+@param filename the block file, YAML or JSON (cv::FileStorage recognises them by their content); a
+`.xml` / `.xml.gz` name (any case) or a file of XML content is refused (StsBadArg).
 @param observations N x 4 CV_64F rows (image index, point id, x, y), pixels, in file order; image
 indices checked in [0, number of images), point ids integers, every value finite, no image and
 point twice.
 @param cameras one BlockCamera when the file has one camera for all photographs (`camera`, or a
-`cameras` sequence of one), else one per photograph (index = image index).
+`cameras` sequence of one), else one per photograph (index = image index); each one checked as
+writeBlock() checks its cameras (principal distance in [1e-150, 1e150], ...).
 @param controlPoints M x 4 CV_64F rows (id, X, Y, Z), or empty when the file has none.
 @param imageNames the names of the photographs (index = image index).
 @param options BlockOptions() overridden by the keys of the file's `options` map (unknown keys are
@@ -45,9 +50,14 @@ CV_EXPORTS_W void readBlock(const String& filename, CV_OUT Mat& observations,
 
 /** @brief Writes a block file that readBlock() reads back unchanged (every option is written).
 
-@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule).
+@param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule); a `.xml` /
+`.xml.gz` name (any case), to which cv::FileStorage would write XML, is refused (StsBadArg).
 @param observations N x 4 (or N x 1 4-channel) rows (image index, point id, x, y), CV_32F/CV_64F.
-@param cameras one for all photographs, or one per photograph (identical ones are written once).
+@param cameras one for all photographs, or one per photograph (identical ones are written once);
+each checked as readBlock() checks a camera of the file, naming the camera and the field
+(`cameras[k].principalDistance`): imageSize positive, pixelSize (0, 0) (a principal distance in
+pixels) or both positive and at most 1e150, principalDistance in [1e-150, 1e150], principalPoint
+(-1, -1) (the image centre) or within 1e9 pixels.
 @param controlPoints M x 4 rows (id, X, Y, Z), or empty.
 @param imageNames one name per photograph; the number of photographs.
 @param options written in full as the `options` map.
@@ -63,11 +73,14 @@ CV_EXPORTS_W void writeBlock(const String& filename, InputArray observations,
 angle_order by name, route by name, partner, rms_px, observations, inliers, reason); `points`: an
 opencv-matrix of rows (id, X, Y, Z, rays); `report`: every BlockReport field (datum by name).
 
-@param filename `.json` writes JSON, anything else YAML.
+@param filename `.json` writes JSON, anything else YAML; a `.xml` / `.xml.gz` name is refused
+(StsBadArg), as by writeBlock().
 @param imageNames one name per photograph, or empty (then "image_<index>").
-@param images the output of orientBlock().
-@param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays).
-@param report the output of orientBlock().
+@param images the output of orientBlock(); a NaN or infinite R, centre, angles or rmsError is
+refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value).
+@param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays);
+N may be 0 (`points: []` in the file).
+@param report the output of orientBlock(); a NaN or infinite value is refused (`report.imageRms`).
 */
 CV_EXPORTS_W void writeBlockResult(const String& filename, const std::vector<String>& imageNames,
                                    const std::vector<BlockImage>& images, InputArray pointIds,
@@ -76,9 +89,9 @@ CV_EXPORTS_W void writeBlockResult(const String& filename, const std::vector<Str
 /** @brief Reads a file of writeBlockResult() back (the inverse: every value as written, to the
 last bit, but the angles, which are stored in degrees and come back within about 1e-15 rad).
 
-@param filename the result file.
+@param filename the result file (a `.xml` / `.xml.gz` name, or XML content, is refused).
 @param imageNames, images, pointIds (CV_32S), points (N x 3 CV_64F), rays (CV_32S), report as
-written.
+written; a file without points gives empty pointIds, points and rays.
 */
 CV_EXPORTS_W void readBlockResult(const String& filename, CV_OUT std::vector<String>& imageNames,
                                   CV_OUT std::vector<BlockImage>& images, OutputArray pointIds,
@@ -102,7 +115,8 @@ CV_EXPORTS_W void readBlockResult(const String& filename, CV_OUT std::vector<Str
 
 @param directory output directory.
 @param observations the orientBlock() input (N x 4 rows image index, point id, x, y).
-@param cameras the orientBlock() input (one for all or one per photograph).
+@param cameras the orientBlock() input (one for all or one per photograph), checked as by
+writeBlock().
 @param imageNames one name per photograph, or empty (then "image_<index>").
 @param images, pointIds, points the outputs of orientBlock().
 @param inlierThreshold pixels; observations farther from their reprojection are not in the tracks;

@@ -321,10 +321,13 @@ void compareResult(Call& c, const BlockResult& br, const std::vector<cv::String>
             return c.find(K_CONTRACT, "images[" + std::to_string(i) +
                                           "] differs from the one "
                                           "written");
-    c.contract(matValues(ids) == br.s.ids, "pointIds differ");
+    // no pointIds (then no points, else the writer refused): no points
+    const std::vector<double> expectIds =
+        br.s.idsArg.holder == InputArg::H_NONE ? std::vector<double>() : br.s.ids;
+    c.contract(matValues(ids) == expectIds, "pointIds differ");
     c.contract(matValues(pts) == br.s.pointsArg.values, "points differ");
     const std::vector<double> expectRays = br.s.raysArg.holder == InputArg::H_NONE
-                                               ? std::vector<double>(br.s.ids.size(), 0.0)
+                                               ? std::vector<double>(expectIds.size(), 0.0)
                                                : br.s.rays;
     c.contract(matValues(rays) == expectRays, "rays differ");
     c.contract(sameReport(report, br.report), "report differs from the one written");

@@ -143,7 +143,7 @@ std::vector<cv::String> pickImageNames(Tape& t, Call& c, int n, bool noneAllowed
     case 2:
         if (!names.empty())
             names.pop_back();
-        if (countMatters)
+        if (countMatters && !names.empty())  // n - 1 = 0 names is none: "image_<i>" (the headers)
             c.bad(BAD_MISMATCH, "imageNames n-1");
         break;
     case 3:
@@ -354,9 +354,7 @@ void idsArgument(Tape& t, Call& c, PhotoScene& s)
             c.bad(BAD_LAYOUT, "pointIds Nx2");
         break;
     case 5:
-        a.holder = InputArg::H_NONE;
-        if (n > 0)
-            c.bad(BAD_MISMATCH, "no pointIds for the points");
+        a.holder = InputArg::H_NONE;  // a mismatch unless the points are none too (pickPhotoScene)
         break;
     default: m.convertTo(a.mat, CV_32S); break;
     }
@@ -421,6 +419,10 @@ PhotoScene pickPhotoScene(Tape& t, Call& c)
     if (s.pointsArg.count >= 0 && s.pointsArg.count != s.points &&
         s.idsArg.holder != InputArg::H_NONE)
         c.bad(BAD_MISMATCH, "points and pointIds differ in count");
+    // No pointIds and no points (an empty Mat) are 0 placed points, what orientBlock returns when
+    // it places none: valid. No pointIds for given points are a mismatch.
+    if (s.idsArg.holder == InputArg::H_NONE && s.pointsArg.count != 0)
+        c.bad(BAD_MISMATCH, "no pointIds for the points");
     return s;
 }
 

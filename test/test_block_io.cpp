@@ -1028,6 +1028,203 @@ TEST(BlockIo, ColmapRejectsNamesWithSpacesAndNonRotations)
     }
 }
 
+// writeBlock refuses the options readBlock refuses (one check, checkOptionValues in block_io.cpp):
+// a real-valued option NaN, infinite or beyond the supported magnitude 1e150, naming the field and
+// the value; readBlock refuses the same values in a file, naming the key (fuzz writeBlock call 964).
+TEST(BlockIo, WriteBlockRefusesTheOptionsReadBlockRefuses)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 6, false);
+    const std::string path = dir.file("o.yml");
+    const auto message = [&](const rs::BlockOptions& o) {
+        std::remove(path.c_str());
+        try
+        {
+            rs::writeBlock(path, b.observations, b.cameras, b.control, b.names, o);
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            EXPECT_FALSE(fs::exists(path)) << "a file was written";
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    rs::BlockOptions o;
+    o.inlierThreshold = 1e300;
+    std::string m = message(o);
+    EXPECT_NE(m.find("'options.inlierThreshold'"), std::string::npos) << m;
+    EXPECT_NE(m.find("e+300"), std::string::npos) << m;
+    o = rs::BlockOptions();
+    o.maxConvergenceDeg = std::numeric_limits<double>::quiet_NaN();
+    m = message(o);
+    EXPECT_NE(m.find("'options.maxConvergenceDeg'"), std::string::npos) << m;
+    EXPECT_NE(m.find("nan"), std::string::npos) << m;
+    o = rs::BlockOptions();
+    o.minIntersectionAngleDeg = -std::numeric_limits<double>::infinity();
+    EXPECT_NE(message(o).find("'options.minIntersectionAngleDeg'"), std::string::npos);
+    o = rs::BlockOptions();
+    o.inlierThreshold = -1e150;  // at the limit: written and read back
+    EXPECT_EQ(message(o), "no exception");
+    const std::string head =
+        "%YAML:1.0\n---\ncamera:\n  image_size: [ 100, 80 ]\n"
+        "  principal_distance_px: 90\nimages: [ 'p', 'q' ]\n"
+        "observations: [ [ 0, 1, 10, 20 ], [ 1, 1, 30, 40 ] ]\n";
+    m = readError(dir, "o1.yml", head + "options:\n  inlier_threshold_px: 1.0e300\n");
+    EXPECT_NE(m.find("'options.inlier_threshold_px'"), std::string::npos) << m;
+    EXPECT_NE(m.find("e+300"), std::string::npos) << m;
+    m = readError(dir, "o2.yml", head + "options:\n  min_intersection_angle_deg: -2.0e200\n");
+    EXPECT_NE(m.find("'options.min_intersection_angle_deg'"), std::string::npos) << m;
+    EXPECT_EQ(readError(dir, "o3.yml", head + "options:\n  inlier_threshold_px: 1.0e150\n"), "");
+}
+
+// cv::FileStorage (OpenCV 4.6) writes a string that begins and ends with the same quote character
+// unescaped, as one already quoted, and reads it back without those quotes (or not at all): the
+// writers of its files refuse such a name, naming the index and the name; every other name with
+// quotes or backslashes reads back unchanged (fuzz writeBlock call 999, writeBlockResult 240, ...).
+TEST(BlockIo, NamesInMatchingQuotesAreRefusedOtherQuotesRoundTrip)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 5, 7, false);
+    const Block b4 = makeBlock(4, 5, 7, false);
+    for (const char* bad : {"\"IMG_0002.JPG\"", "'IMG_0002.JPG'", "\"", "'", "\"\"", "'q\"x'"})
+        for (const char* ext : {".yml", ".json", ".yaml", ".json.gz"})
+        {
+            SCOPED_TRACE(std::string(bad) + ext);
+            std::vector<cv::String> names = b.names;
+            names[2] = bad;
+            const std::string path = dir.file(std::string("q") + ext);
+            std::remove(path.c_str());
+            for (int writer = 0; writer < 2; ++writer)
+                try
+                {
+                    if (writer == 0)
+                        rs::writeBlock(path, b.observations, b.cameras, b.control, names);
+                    else
+                        rs::writeBlockResult(path, names, b.images, b.ids, b.points, cv::noArray(),
+                                             rs::BlockReport());
+                    ADD_FAILURE() << "no exception, writer " << writer;
+                }
+                catch (const cv::Exception& e)
+                {
+                    EXPECT_EQ(e.code, cv::Error::StsBadArg);
+                    EXPECT_NE(e.msg.find("'imageNames[2]'"), std::string::npos) << e.msg;
+                    EXPECT_NE(e.msg.find(std::string("\"") + bad + "\""), std::string::npos)
+                        << e.msg;
+                    EXPECT_NE(e.msg.find("quote"), std::string::npos) << e.msg;
+                    EXPECT_FALSE(fs::exists(path)) << "a file was written";
+                }
+        }
+    std::vector<rs::BlockImage> images = b.images;
+    images[1].oriented = false;
+    images[1].reason = "'not connected'";
+    try
+    {
+        rs::writeBlockResult(dir.file("r.yml"), b.names, images, b.ids, b.points, cv::noArray(),
+                             rs::BlockReport());
+        ADD_FAILURE() << "no exception for the reason";
+    }
+    catch (const cv::Exception& e)
+    {
+        EXPECT_NE(e.msg.find("'images[1].reason'"), std::string::npos) << e.msg;
+    }
+    // quotes and backslashes inside a name are escaped and read back
+    const std::vector<cv::String> good = {"a \"quoted\" name.jpg", "\"q'IMG_1.JPG", "back\\slash",
+                                          "it's.jpg\""};
+    for (const char* ext : {".yml", ".json", ".yaml", ".json.gz"})
+    {
+        SCOPED_TRACE(ext);
+        const std::vector<cv::String>& names = good;
+        const std::string path = dir.file(std::string("g") + ext);
+        rs::writeBlock(path, b4.observations, b4.cameras, b4.control, names);
+        cv::Mat obs, control;
+        std::vector<rs::BlockCamera> cams;
+        std::vector<cv::String> read;
+        rs::BlockOptions o;
+        rs::readBlock(path, obs, cams, control, read, o);
+        EXPECT_EQ(read, names);
+        const std::string result = dir.file(std::string("gr") + ext);
+        rs::writeBlockResult(result, names, b4.images, b4.ids, b4.points, cv::noArray(),
+                             rs::BlockReport());
+        std::vector<rs::BlockImage> ims;
+        cv::Mat ids, pts, rays;
+        rs::BlockReport rr;
+        rs::readBlockResult(result, read, ims, ids, pts, rays, rr);
+        EXPECT_EQ(read, names);
+    }
+    // the COLMAP model holds such a name as it is
+    std::vector<cv::String> names = b.names;
+    names[2] = "\"IMG_0002.JPG\"";
+    rs::writeColmapModel(dir.file("c"), b.observations, b.cameras, names, b.images, b.ids,
+                         b.points);
+    EXPECT_NE(slurp(dir.file("c/images.txt")).find(" \"IMG_0002.JPG\"\n"), std::string::npos);
+}
+
+// The observations and control points of the writers are checked as readBlock checks them, in the
+// supported range of resection.hpp: a value beyond 1e150 is refused naming the row and the column
+// (fuzz writeColmapModel call 665); readBlock refuses it in a file.
+TEST(BlockIo, ObservationsBeyondTheSupportedRangeAreRefused)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 6, 8, false);
+    cv::Mat obs = b.observations.clone();
+    obs.at<double>(4, 2) = 1e300;
+    const auto message = [](const std::function<void()>& f) {
+        try
+        {
+            f();
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    for (const std::string& m :
+         {message([&] {
+              rs::writeColmapModel(dir.file("c"), obs, b.cameras, b.names, b.images, b.ids,
+                                   b.points, -1);
+          }),
+          message([&] { rs::writeBlock(dir.file("b.yml"), obs, b.cameras, b.control, b.names); })})
+    {
+        EXPECT_NE(m.find("'observations'"), std::string::npos) << m;
+        EXPECT_NE(m.find("row 4, column 2 (x)"), std::string::npos) << m;
+        EXPECT_NE(m.find("e+300"), std::string::npos) << m;
+    }
+    cv::Mat control = b.control.clone();
+    control.at<double>(1, 3) = -1e200;
+    const std::string m = message(
+        [&] { rs::writeBlock(dir.file("b.yml"), b.observations, b.cameras, control, b.names); });
+    EXPECT_NE(m.find("'controlPoints'"), std::string::npos) << m;
+    EXPECT_NE(m.find("row 1, column 3 (Z)"), std::string::npos) << m;
+    const std::string r = readError(dir, "big.yml",
+                                    "%YAML:1.0\n---\ncamera:\n  image_size: [ 100, 80 ]\n"
+                                    "  principal_distance_px: 90\nimages: [ 'p', 'q' ]\n"
+                                    "observations: [ [ 0, 1, 10, 20 ], [ 1, 1, 3.0e200, 40 ] ]\n");
+    EXPECT_NE(r.find("'observations'"), std::string::npos) << r;
+    EXPECT_NE(r.find("e+200"), std::string::npos) << r;
+}
+
+// The counts of writeColmapModel's header: names one per photograph or none; pointIds and points
+// of one count, which may be 0 (no point placed: no pointIds, no points).
+TEST(BlockIo, ColmapCountsOfNamesAndPoints)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 6, 9, false);
+    const std::vector<cv::String> twoNames(b.names.begin(), b.names.begin() + 2);
+    EXPECT_THROW(rs::writeColmapModel(dir.file("a"), b.observations, b.cameras, twoNames, b.images,
+                                      b.ids, b.points),
+                 cv::Exception);
+    EXPECT_THROW(rs::writeColmapModel(dir.file("a"), b.observations, b.cameras, b.names, b.images,
+                                      cv::noArray(), b.points),
+                 cv::Exception);
+    rs::writeColmapModel(dir.file("none"), b.observations, b.cameras, {}, b.images, cv::noArray(),
+                         cv::Mat());
+    EXPECT_NE(slurp(dir.file("none/images.txt")).find(" image_2\n"), std::string::npos);
+    EXPECT_EQ(dataLines(dir.file("none/points3D.txt")).size(), 0u);
+}
+
 // ---- the command-line program ------------------------------------------------------------------
 
 #ifdef RESECTION_BLOCK_APP

@@ -358,6 +358,56 @@ TEST(BundleIo, XmlFileNamesAreRefusedByName)
     }
 }
 
+// The writers' checks of block_io.hpp: an observation beyond the supported magnitude 1e150 is
+// refused naming the row and the column (fuzz writeBundleColmap call 790); a name that begins and
+// ends with the same quote character, which cv::FileStorage does not read back as written, is
+// refused by writeBundleResult, naming the index and the name (the COLMAP model holds it); one name
+// for one photograph too few is a mismatch (fuzz writeBundleColmap call 630: for one photograph
+// n - 1 names are none, which is valid).
+TEST(BundleIo, RangeOfObservationsNamesInQuotesAndNameCounts)
+{
+    const AdjustedBlock& a = adjusted();
+    TempDir dir;
+    const auto message = [&](const std::function<void()>& f) {
+        try
+        {
+            f();
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    Mat obs = a.b.observations.clone();
+    obs.at<double>(7, 3) = -1e300;
+    std::string m = message(
+        [&] { writeBundleColmap(dir.file("c"), obs, a.cal, {}, a.images, a.ids, a.points); });
+    EXPECT_NE(m.find("'observations'"), std::string::npos) << m;
+    EXPECT_NE(m.find("row 7, column 3 (y)"), std::string::npos) << m;
+    EXPECT_NE(m.find("e+300"), std::string::npos) << m;
+    std::vector<String> names = photoNames(a.b.images());
+    names[4] = "\"photo_05.tif\"";
+    const std::string path = dir.file("q.json");
+    m = message([&] {
+        writeBundleResult(path, names, a.cal, a.images, a.ids, a.points, a.sigmas, a.report);
+    });
+    EXPECT_NE(m.find("'imageNames[4]'"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"\"photo_05.tif\"\""), std::string::npos) << m;
+    EXPECT_TRUE(slurp(path).empty()) << "a file was written";
+    EXPECT_EQ(message([&] {
+                  writeBundleColmap(dir.file("q"), a.b.observations, a.cal, names, a.images, a.ids,
+                                    a.points);
+              }),
+              "no exception");
+    names.pop_back();
+    m = message([&] {
+        writeBundleColmap(dir.file("n"), a.b.observations, a.cal, names, a.images, a.ids, a.points);
+    });
+    EXPECT_NE(m.find("'imageNames'"), std::string::npos) << m;
+}
+
 TEST(BundleCli, AdjustSyntheticBlockEndToEnd)
 {
 #ifndef RESECTION_BLOCK_APP

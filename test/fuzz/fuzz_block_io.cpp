@@ -145,6 +145,7 @@ void fuzzWriteBlock(Tape& t, Call& c)
     pickBlock(t, c, b);
     bool plain = false;
     const std::vector<cv::String> names = pickImageNames(t, c, b.images, false, false);
+    markStorableNames(c, names);
     const std::string file = pickFileName(t, c, plain);
     markRows(c, b, static_cast<int>(names.size()));
     if (b.cameras.size() != 1 && b.cameras.size() != names.size())
@@ -341,6 +342,7 @@ void fuzzWriteBlockResult(Tape& t, Call& c)
     pickBlockResult(t, c, br, true);
     bool plain = false;
     const std::vector<cv::String> names = pickImageNames(t, c, br.s.images, true, true);
+    markStorableNames(c, names);
     const std::string file = pickFileName(t, c, plain);
     if (!c.run([&] {
             r::writeBlockResult(file, names, br.images, br.s.idsArg.in(), br.s.pointsArg.in(),

@@ -104,6 +104,7 @@ void fuzzWriteBundleResult(Tape& t, Call& c)
     pickBundleResult(t, c, b, true);
     bool plain = false;
     const std::vector<cv::String> names = pickImageNames(t, c, b.s.images, true, true);
+    markStorableNames(c, names);
     const std::string file = pickFileName(t, c, plain);
     if (!c.run([&] {
             r::writeBundleResult(file, names, b.calibrated, b.images, b.s.idsArg.in(),

@@ -305,6 +305,13 @@ double pickInlierThreshold(Tape& t, Call& c)
     return threshold;
 }
 
+void markStorableNames(Call& c, const std::vector<cv::String>& names)
+{
+    for (const cv::String& n : names)
+        if (!n.empty() && (n.front() == '"' || n.front() == '\'') && n.back() == n.front())
+            return c.bad(BAD_NAME, "an image name enclosed in matching quotes");
+}
+
 void markColmapInputs(Call& c, const PhotoScene& s, const std::vector<cv::String>& names)
 {
     markValues(c, "observations", s.rows);

@@ -37,9 +37,15 @@ std::string pickDirectory(Tape& t, Call& c, bool& plain);
 /** Names of `n` photographs: "IMG_<i>.JPG" (most), none (when `noneAllowed`: the writers then
 use "image_<i>"); hostile: n - 1 or n + 1 names (marked BAD_MISMATCH when `countMatters`), an empty
 one, a duplicate (marked BAD_NAME), and names with white space, quotes, a colon or non-ASCII UTF-8
-(not marked). */
+(not marked: markColmapInputs() and markStorableNames() mark what their writers refuse). n - 1
+names for n = 1 photograph are none, not a mismatch. */
 std::vector<cv::String> pickImageNames(Tape& t, Call& c, int n, bool noneAllowed,
                                        bool countMatters);
+
+/** What the writers of cv::FileStorage files (writeBlock, writeBlockResult, writeBundleResult)
+refuse, as their headers say: a name whose first and last characters are the same quote character
+(" or '), which cv::FileStorage writes unescaped and does not read back as written (BAD_NAME). */
+void markStorableNames(Call& c, const std::vector<cv::String>& names);
 
 /** Damages the text file `path` for a reader (none for the zero byte): truncation, a byte
 replaced, a line deleted or doubled, a number replaced by NaN, Inf, 1e999, -1, 0.5, 2^31, a

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "array_io.hpp"
 #include "block_io_detail.hpp"
 #include "opencv2/resection/block.hpp"
 #include "opencv2/resection/block_io.hpp"
@@ -179,6 +180,39 @@ void readOrderOptions(const FileNode& n, const Ctx& c, int imageCount, BlockOpti
     }
 }
 
+// The names of the real-valued options in the messages of checkOptionValues(): the keys of the
+// file (readBlock) or the BlockOptions fields of the argument (writeBlock).
+struct OptionKeys
+{
+    const char* maxConvergenceDeg;
+    const char* minIntersectionAngleDeg;
+    const char* inlierThreshold;
+};
+const OptionKeys kFileOptionKeys{"options.max_convergence_deg",
+                                 "options.min_intersection_angle_deg",
+                                 "options.inlier_threshold_px"};
+const OptionKeys kArgumentOptionKeys{"options.maxConvergenceDeg", "options.minIntersectionAngleDeg",
+                                     "options.inlierThreshold"};
+
+// The one check of the options, of readBlock (on what it read) and of writeBlock (so that what it
+// writes reads back): every real-valued option finite and at most 1e150 in magnitude (the rules of
+// opencv2/resection.hpp). The ranges of orientBlock (e.g. minCommonPoints >= 8) are its own: a
+// block file may hold options that orientBlock refuses.
+void checkOptionValues(const BlockOptions& o, const Ctx& c, const OptionKeys& keys)
+{
+    for (const auto& field :
+         {std::make_pair(keys.maxConvergenceDeg, o.maxConvergenceDeg),
+          std::make_pair(keys.minIntersectionAngleDeg, o.minIntersectionAngleDeg),
+          std::make_pair(keys.inlierThreshold, o.inlierThreshold)})
+    {
+        checkFinite(c, field.first, &field.second, 1);
+        if (std::abs(field.second) > detail::kMaxMagnitude)
+            c.fail(field.first, format("%.17g: beyond the supported magnitude 1e150 "
+                                       "(opencv2/resection.hpp)",
+                                       field.second));
+    }
+}
+
 void readOptions(const FileNode& n, const Ctx& c, int imageCount, BlockOptions& o)
 {
     o = BlockOptions();
@@ -220,6 +254,7 @@ void readOptions(const FileNode& n, const Ctx& c, int imageCount, BlockOptions& 
         o.angleOrder = readAngleOrder(n["angle_order"], c, key("angle_order"));
     if (has("verbose"))
         o.verbose = readBool(n["verbose"], c, key("verbose"));
+    checkOptionValues(o, c, kFileOptionKeys);
 }
 
 void writeOptions(FileStorage& fs, const BlockOptions& o)
@@ -299,6 +334,8 @@ void writeBlock(const String& filename, InputArray observations,
         c.fail("imageNames", "is empty: one name per photograph is needed");
     blockio::checkCameraCount(cameras, imageCount, c);
     blockio::checkNames(imageNames, imageCount, c);
+    blockio::checkStorableNames(imageNames, c);
+    blockio::checkOptionValues(options, c, blockio::kArgumentOptionKeys);
     const Mat obs = blockio::requiredTable(observations, c, "observations");
     blockio::checkObservations(obs, imageCount, c, "observations");
     const Mat cp = blockio::optionalTable(controlPoints, c, "controlPoints");

@@ -227,7 +227,8 @@ Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const cha
 
 namespace {
 
-// Finite values, integral ids in column `idColumn`; names row, column and value.
+// Finite values of magnitude at most 1e150 (the rules of opencv2/resection.hpp), integral ids in
+// column `idColumn`; names row, column and value.
 void checkTable(const Mat& m, const Ctx& c, const std::string& key, const char* const* colNames,
                 int idColumn)
 {
@@ -238,6 +239,10 @@ void checkTable(const Mat& m, const Ctx& c, const std::string& key, const char* 
             if (!std::isfinite(v))
                 c.fail(key, format("row %d, column %d (%s) is %g: every value must be finite", i, j,
                                    colNames[j], v));
+            if (std::abs(v) > detail::kMaxMagnitude)
+                c.fail(key, format("row %d, column %d (%s) is %.17g: beyond the supported "
+                                   "magnitude 1e150 (opencv2/resection.hpp)",
+                                   i, j, colNames[j], v));
             const bool integral = j <= idColumn;
             if (integral && (v != std::floor(v) || std::abs(v) > std::numeric_limits<int>::max()))
                 c.fail(key, format("row %d, column %d (%s) is %.17g: an integer is needed", i, j,
@@ -588,6 +593,21 @@ void checkNames(const std::vector<String>& names, int imageCount, const Ctx& c)
             c.fail(sub("imageNames", i), format("the name \"%s\" is also that of imageNames[%d]",
                                                 names[i].c_str(), seen[names[i]]));
     }
+}
+
+void checkStorableString(const Ctx& c, const std::string& key, const std::string& s)
+{
+    if (!s.empty() && (s.front() == '"' || s.front() == '\'') && s.back() == s.front())
+        c.fail(key, format("\"%s\": a string that begins and ends with the same quote character "
+                           "(\" or ') is not supported: cv::FileStorage writes it unescaped, as "
+                           "one already quoted, and does not read it back as written",
+                           s.c_str()));
+}
+
+void checkStorableNames(const std::vector<String>& names, const Ctx& c)
+{
+    for (int i = 0; i < static_cast<int>(names.size()); ++i)
+        checkStorableString(c, sub("imageNames", i), names[i]);
 }
 
 // The outputs of orientBlock() as doubles: ids (N), points (3N), rays (N).

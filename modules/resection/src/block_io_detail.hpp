@@ -75,9 +75,10 @@ int readAngleOrder(const FileNode& n, const Ctx& c, const std::string& key);  //
 
 //! An N x 4 table of the file (opencv-matrix or sequence of sequences), CV_64F, finite.
 Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const char* columns);
-//! Rows (image index, point id, x, y): indices in [0, imageCount), no (image, point) twice.
+//! Rows (image index, point id, x, y): every value finite and at most 1e150 in magnitude (the rules
+//! of opencv2/resection.hpp), indices in [0, imageCount), no (image, point) twice.
 void checkObservations(const Mat& obs, int imageCount, const Ctx& c, const std::string& key);
-//! Rows (id, X, Y, Z): integral ids, none twice.
+//! Rows (id, X, Y, Z): values as checkObservations(), integral ids, none twice.
 void checkControl(const Mat& cp, const Ctx& c, const std::string& key);
 //! An InputArray table (N x 4 1-channel or N x 1 4-channel, CV_32F/CV_64F) as CV_64F; empty fails.
 Mat requiredTable(InputArray a, const Ctx& c, const char* name);
@@ -125,6 +126,14 @@ void openWrite(FileStorage& fs, const String& filename, const char* function);
 std::string imageName(const std::vector<String>& names, int i);
 //! None or one per photograph, none empty, none twice.
 void checkNames(const std::vector<String>& names, int imageCount, const Ctx& c);
+/** A string the cv::FileStorage writers can write so that it reads back unchanged, else fails
+naming `key` and the string: cv::FileStorage (OpenCV 4.6, YAML and JSON) takes a string whose first
+and last characters are the same quote character (" or ', also a lone quote) for one already
+quoted, writes it without escaping, and reads it back without those quotes (or, for a lone quote or
+single quotes in JSON, not at all). Every other string (quotes, backslashes inside) it escapes. */
+void checkStorableString(const Ctx& c, const std::string& key, const std::string& s);
+//! checkStorableString() of each name ("imageNames[i]"): for the writers of cv::FileStorage files.
+void checkStorableNames(const std::vector<String>& names, const Ctx& c);
 //! The outputs of orientBlock() as doubles: ids (N), points (3N), rays (N; zeros when absent).
 void readPointOutputs(InputArray pointIds, InputArray points, InputArray rays, const Ctx& c,
                       std::vector<double>& ids, std::vector<double>& xyz, std::vector<double>& ray);

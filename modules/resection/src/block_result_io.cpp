@@ -108,6 +108,7 @@ void checkResultValues(const std::vector<String>& names, const std::vector<Block
         checkFinite(c, sub(key, "centre"), im.centre.val, 3, of);
         checkFinite(c, sub(key, "angles"), im.angles.val, 3, of);
         checkFinite(c, sub(key, "rmsError"), &im.rmsError, 1, of);
+        checkStorableString(c, sub(key, "reason"), im.reason);
     }
     checkFinite(c, "report.connectionRms", r.connectionRms.data(),
                 static_cast<int>(r.connectionRms.size()));
@@ -153,6 +154,7 @@ void writeBlockResult(const String& filename, const std::vector<String>& imageNa
     const blockio::Ctx c{"writeBlockResult: argument"};
     const int imageCount = static_cast<int>(images.size());
     blockio::checkNames(imageNames, imageCount, c);
+    blockio::checkStorableNames(imageNames, c);
     blockio::checkResultValues(imageNames, images, report, c);
     std::vector<double> ids, xyz, ray;
     blockio::readPointOutputs(pointIds, points, rays, c, ids, xyz, ray);

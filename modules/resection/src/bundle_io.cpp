@@ -221,6 +221,7 @@ void writeBundleResult(const String& filename, const std::vector<String>& imageN
     using namespace blockio;
     const Ctx c{"writeBundleResult: argument"};
     checkBundleOutputs(imageNames, calibrated, images, c);
+    checkStorableNames(imageNames, c);
     if (!report.cameraSigmas.empty() && report.cameraSigmas.size() != calibrated.size())
         c.fail("report.cameraSigmas", format("has %d entries for %d calibrated camera(s)",
                                              static_cast<int>(report.cameraSigmas.size()),

@@ -13,7 +13,12 @@
 // and the offending value. File names: `.yml`, `.yaml` (or any other name) YAML, `.json` JSON, both
 // also with `.gz`; a name to which cv::FileStorage would write XML (`.xml`, `.xml.gz`, in any case)
 // is refused by the readers and the writers with StsBadArg ("filename: '<name>': .xml is not
-// supported: use .yml, .yaml or .json"), and the readers refuse a file of XML content.
+// supported: use .yml, .yaml or .json"), and the readers refuse a file of XML content. The writers
+// of cv::FileStorage files refuse a string that begins and ends with the same quote character
+// (" or '): cv::FileStorage writes it unescaped, as one already quoted, and does not read it back
+// as written (doc/block_io.md); quotes and backslashes inside a name are escaped and read back.
+// Numbers (observations, control points, options) are finite and at most 1e150 in magnitude (the
+// supported range of opencv2/resection.hpp).
 #ifndef OPENCV_RESECTION_BLOCK_IO_HPP
 #define OPENCV_RESECTION_BLOCK_IO_HPP
 
@@ -34,15 +39,16 @@ namespace resection {
 @param filename the block file, YAML or JSON (cv::FileStorage recognises them by their content); a
 `.xml` / `.xml.gz` name (any case) or a file of XML content is refused (StsBadArg).
 @param observations N x 4 CV_64F rows (image index, point id, x, y), pixels, in file order; image
-indices checked in [0, number of images), point ids integers, every value finite, no image and
-point twice.
+indices checked in [0, number of images), point ids integers, every value finite and at most 1e150
+in magnitude, no image and point twice.
 @param cameras one BlockCamera when the file has one camera for all photographs (`camera`, or a
 `cameras` sequence of one), else one per photograph (index = image index); each one checked as
 writeBlock() checks its cameras (principal distance in [1e-150, 1e150], ...).
 @param controlPoints M x 4 CV_64F rows (id, X, Y, Z), or empty when the file has none.
 @param imageNames the names of the photographs (index = image index).
 @param options BlockOptions() overridden by the keys of the file's `options` map (unknown keys are
-rejected: a misspelt option is an error, not a silent default).
+rejected: a misspelt option is an error, not a silent default); the real-valued options finite and
+at most 1e150 in magnitude (the check of writeBlock()).
 */
 CV_EXPORTS_W void readBlock(const String& filename, CV_OUT Mat& observations,
                             CV_OUT std::vector<BlockCamera>& cameras, CV_OUT Mat& controlPoints,
@@ -52,15 +58,20 @@ CV_EXPORTS_W void readBlock(const String& filename, CV_OUT Mat& observations,
 
 @param filename `.json` writes JSON, anything else YAML (cv::FileStorage's rule); a `.xml` /
 `.xml.gz` name (any case), to which cv::FileStorage would write XML, is refused (StsBadArg).
-@param observations N x 4 (or N x 1 4-channel) rows (image index, point id, x, y), CV_32F/CV_64F.
+@param observations N x 4 (or N x 1 4-channel) rows (image index, point id, x, y), CV_32F/CV_64F,
+checked as readBlock() checks them (values finite, at most 1e150 in magnitude, ...).
 @param cameras one for all photographs, or one per photograph (identical ones are written once);
 each checked as readBlock() checks a camera of the file, naming the camera and the field
 (`cameras[k].principalDistance`): imageSize positive, pixelSize (0, 0) (a principal distance in
 pixels) or both positive and at most 1e150, principalDistance in [1e-150, 1e150], principalPoint
 (-1, -1) (the image centre) or within 1e9 pixels.
-@param controlPoints M x 4 rows (id, X, Y, Z), or empty.
-@param imageNames one name per photograph; the number of photographs.
-@param options written in full as the `options` map.
+@param controlPoints M x 4 rows (id, X, Y, Z), or empty; values as for observations.
+@param imageNames one name per photograph; the number of photographs. Non-empty, distinct, and not
+beginning and ending with the same quote character (" or '), which cv::FileStorage would not read
+back: StsBadArg naming the index and the name (`imageNames[3]`).
+@param options written in full as the `options` map; a NaN, infinite or beyond-1e150
+maxConvergenceDeg, minIntersectionAngleDeg or inlierThreshold is refused as readBlock() refuses it
+(StsBadArg naming the field, e.g. `options.inlierThreshold`, and the value).
 */
 CV_EXPORTS_W void writeBlock(const String& filename, InputArray observations,
                              const std::vector<BlockCamera>& cameras, InputArray controlPoints,
@@ -75,9 +86,11 @@ opencv-matrix of rows (id, X, Y, Z, rays); `report`: every BlockReport field (da
 
 @param filename `.json` writes JSON, anything else YAML; a `.xml` / `.xml.gz` name is refused
 (StsBadArg), as by writeBlock().
-@param imageNames one name per photograph, or empty (then "image_<index>").
+@param imageNames one name per photograph, or empty (then "image_<index>"); a name that begins
+and ends with the same quote character (" or ') is refused, as by writeBlock().
 @param images the output of orientBlock(); a NaN or infinite R, centre, angles or rmsError is
-refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value).
+refused (StsBadArg naming the image, e.g. `images[1].R`, its name and the value), and so is a
+reason that begins and ends with the same quote character.
 @param pointIds, points, rays the outputs of orientBlock() (N ids, N x 3 coordinates, N rays);
 N may be 0 (`points: []` in the file).
 @param report the output of orientBlock(); a NaN or infinite value is refused (`report.imageRms`).
@@ -114,11 +127,14 @@ CV_EXPORTS_W void readBlockResult(const String& filename, CV_OUT std::vector<Str
   ERROR = RMS reprojection error over its track, pixels (the approximations' camera).
 
 @param directory output directory.
-@param observations the orientBlock() input (N x 4 rows image index, point id, x, y).
+@param observations the orientBlock() input (N x 4 rows image index, point id, x, y), checked as
+by writeBlock() (values finite and at most 1e150 in magnitude, ...).
 @param cameras the orientBlock() input (one for all or one per photograph), checked as by
 writeBlock().
-@param imageNames one name per photograph, or empty (then "image_<index>").
-@param images, pointIds, points the outputs of orientBlock().
+@param imageNames one name per photograph, or empty (then "image_<index>"); another number of
+names is refused (StsBadArg).
+@param images, pointIds, points the outputs of orientBlock(): pointIds and points of the same
+count N (N may be 0: no pointIds and no points, no point placed); another count is refused.
 @param inlierThreshold pixels; observations farther from their reprojection are not in the tracks;
 <= 0: every observation of a placed point in front of an oriented photograph is.
 */

@@ -35,7 +35,9 @@ rms_px);
 `.xml.gz` name (any case), to which cv::FileStorage would write XML, is refused with StsBadArg
 ("filename: '<name>': .xml is not supported: use .yml, .yaml or .json"), as by the writers of
 block_io.hpp.
-@param imageNames one name per photograph, or empty (then "image_<index>").
+@param imageNames one name per photograph, or empty (then "image_<index>"); a name that begins
+and ends with the same quote character (" or '), which cv::FileStorage writes unescaped and does
+not read back as written, is refused (StsBadArg naming the index and the name), as by writeBlock().
 @param calibrated, images, pointIds, points, pointSigmas, report the outputs of adjustBundle();
 a NaN or infinite value of an image (R, centre, angles, their sigmas, rmsError) or of the report
 (sigma0, rmsError, initialRmsError, controlRms, seconds, pointRms, cameraSigmas) is refused
@@ -57,9 +59,11 @@ errors show its effect). ERROR of points3D.txt is the RMS reprojection error ove
 written camera model, pixels.
 
 @param directory output directory (created if missing).
-@param observations the adjustBundle() input (N x 4 rows image index, point id, x, y).
+@param observations the adjustBundle() input (N x 4 rows image index, point id, x, y), checked as
+by writeColmapModel() (values finite and at most 1e150 in magnitude, ...).
 @param calibrated, images, pointIds, points the outputs of adjustBundle().
-@param imageNames one name per photograph, or empty (then "image_<index>"); no white space.
+@param imageNames one name per photograph, or empty (then "image_<index>"); no white space; another
+number of names is refused (StsBadArg).
 @param inlierThreshold pixels; observations farther from their reprojection are not in the tracks;
 <= 0: every observation of an adjusted point in front of an adjusted photograph is.
 */

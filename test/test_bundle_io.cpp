@@ -22,6 +22,25 @@
 
 namespace {
 
+// The message of the cv::Exception f throws ("no exception" when it returns); with expectedCode,
+// the exception's code is checked too.
+std::string thrownMessage(const std::function<void()>& f, int expectedCode = 0)
+{
+    try
+    {
+        f();
+    }
+    catch (const cv::Exception& e)
+    {
+        if (expectedCode != 0)
+        {
+            EXPECT_EQ(e.code, expectedCode) << e.msg;
+        }
+        return e.msg;
+    }
+    return std::string("no exception");
+}
+
 using namespace cv;
 using namespace cv::resection;
 using resection_test::CalibrationBlock;
@@ -232,17 +251,7 @@ TEST(BundleIo, BadArgumentsAreNamedWithTheirValue)
 {
     const AdjustedBlock& a = adjusted();
     TempDir dir;
-    const auto message = [&](const std::function<void()>& f) {
-        try
-        {
-            f();
-        }
-        catch (const cv::Exception& e)
-        {
-            return e.msg;
-        }
-        return std::string("no exception");
-    };
+    const auto message = [](const std::function<void()>& f) { return thrownMessage(f); };
     std::vector<BundleImage> images = a.images;
     images[3].camera = 2;
     std::string m = message([&] {
@@ -368,17 +377,8 @@ TEST(BundleIo, RangeOfObservationsNamesInQuotesAndNameCounts)
 {
     const AdjustedBlock& a = adjusted();
     TempDir dir;
-    const auto message = [&](const std::function<void()>& f) {
-        try
-        {
-            f();
-        }
-        catch (const cv::Exception& e)
-        {
-            EXPECT_EQ(e.code, cv::Error::StsBadArg) << e.msg;
-            return e.msg;
-        }
-        return std::string("no exception");
+    const auto message = [](const std::function<void()>& f) {
+        return thrownMessage(f, cv::Error::StsBadArg);
     };
     Mat obs = a.b.observations.clone();
     obs.at<double>(7, 3) = -1e300;

@@ -9,7 +9,7 @@
 # Environment:
 #   FUZZ_SECONDS     libFuzzer time budget, seconds (default 180; 0 skips libFuzzer)
 #   FUZZ_CALLS       standalone calls per entry point (default 4000: about 30 min for the 25 entry
-#                    points under ASan+UBSan on a loaded 2-core machine, most of it in
+#                    points of issue 11 (45 now) under ASan+UBSan on a loaded 2-core machine, most of it in
 #                    findRelativeOrientation; 20000: 2-3 hours; 0 skips the driver)
 #   FUZZ_SEED        seed of libFuzzer and of the standalone driver (default 1)
 #   FUZZ_TIMEOUT_MS  per-call limit of the standalone driver, ms (default 10000: the 1 s limit of

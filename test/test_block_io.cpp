@@ -411,6 +411,15 @@ TEST(BlockIo, BadFilesNameTheFileTheKeyAndTheValue)
              matrix(1, 4, "0, 1, 2, 3"),
          {"'camera.principal_point_px'", "1e9"}},
         {"not YAML", "%YAML:1.0\n---\ncamera: [ 1, 2\n", {"not a valid cv::FileStorage"}},
+        // cv::read() takes a `cols` that is not a number for INT_MAX and allocates that many
+        {"columns a map",
+         head + "observations: !!opencv-matrix\n  rows: 2\n  cols: { a: 1 }\n  dt: d\n"
+                "  data: [ 0, 1, 2, 3, 1, 1, 2, 3 ]\n",
+         {"'observations'", "cols a map"}},
+        {"rows a string",
+         head + "observations: !!opencv-matrix\n  rows: 'many'\n  cols: 4\n  dt: d\n"
+                "  data: [ 0, 1, 2, 3 ]\n",
+         {"'observations'", "rows the string \"many\""}},
     };
     for (const Case& c : cases)
     {
@@ -642,6 +651,52 @@ TEST(BlockIo, ResultFileWithoutPointsRoundTrips)
         EXPECT_TRUE(pointsMat.empty());
         EXPECT_TRUE(raysMat.empty());
     }
+}
+
+// A result file whose matrix headers were edited is refused naming the key before anything is
+// allocated: a `cols` that is not a number (which cv::read() takes for INT_MAX), a row count beyond
+// the data.
+TEST(BlockIo, ResultFileWithDamagedMatrixHeadersIsRefusedByKey)
+{
+    TempDir dir;
+    const Block b = makeBlock(3, 7, 6, false);  // 7 x 5 points
+    const std::string good = dir.file("good.yml");
+    rs::writeBlockResult(good, b.names, b.images, b.ids, b.points, cv::noArray(),
+                         rs::BlockReport());
+    const std::string text = slurp(good);
+    const auto damaged = [&](const std::string& from, const std::string& to, size_t nth) {
+        size_t at = text.find(from);
+        for (size_t k = 0; k < nth && at != std::string::npos; ++k)
+            at = text.find(from, at + 1);
+        EXPECT_NE(at, std::string::npos) << from;
+        std::string t = text;
+        if (at != std::string::npos)
+            t.replace(at, from.size(), to);
+        std::ofstream(dir.file("bad.yml")) << t;
+        try
+        {
+            std::vector<cv::String> names;
+            std::vector<rs::BlockImage> images;
+            cv::Mat ids, points, rays;
+            rs::BlockReport r;
+            rs::readBlockResult(dir.file("bad.yml"), names, images, ids, points, rays, r);
+        }
+        catch (const cv::Exception& e)
+        {
+            EXPECT_EQ(e.code, cv::Error::StsBadArg);
+            return e.msg;
+        }
+        return std::string("no exception");
+    };
+    std::string m = damaged("cols: 3", "cols: { a: 1 }", 1);  // R of the second image
+    EXPECT_NE(m.find("'images[1].R'"), std::string::npos) << m;
+    EXPECT_NE(m.find("cols a map"), std::string::npos) << m;
+    m = damaged("cols: 5", "cols: [ 5 ]", 0);  // the points table
+    EXPECT_NE(m.find("'points'"), std::string::npos) << m;
+    EXPECT_NE(m.find("cols a sequence"), std::string::npos) << m;
+    m = damaged("rows: 7", "rows: 1000000000", 0);
+    EXPECT_NE(m.find("'points'"), std::string::npos) << m;
+    EXPECT_NE(m.find("1000000000 x 5"), std::string::npos) << m;
 }
 
 // writeBlockResult refuses what readBlockResult refuses: a NaN or infinite value of an image (R,

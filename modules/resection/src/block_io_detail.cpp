@@ -178,6 +178,35 @@ int readAngleOrder(const FileNode& n, const Ctx& c, const std::string& key)
 
 // ---- tables (observations, control points) --------------------------------------------------
 
+// An opencv-matrix map, its header checked against its data before anything is allocated:
+// cv::read() allocates rows x cols as the header says (a header of 10^9 rows, or a `cols` that is
+// not a number and so reads as INT_MAX, would be allocated as such).
+Mat readMatrix(const FileNode& n, const Ctx& c, const std::string& key, const std::string& expected)
+{
+    if (!n.isMap())
+        c.fail(key, "expected " + expected + ", found " + describe(n));
+    const FileNode rows = n["rows"], cols = n["cols"], data = n["data"];
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq())
+        c.fail(key, "expected " + expected + " (integer rows and cols, a data sequence), found " +
+                        "rows " + describe(rows) + ", cols " + describe(cols) + ", data " +
+                        describe(data));
+    const double cells = (double)(int)rows * (double)(int)cols;
+    const double held = (double)data.size();  // 1 to 4 channels
+    if (!((int)rows >= 0 && (int)cols >= 0 && cells <= held && held <= 4.0 * cells))
+        c.fail(key, format("the opencv-matrix header says %d x %d but its data has %.0f values",
+                           (int)rows, (int)cols, held));
+    Mat m;
+    try
+    {
+        n >> m;
+    }
+    catch (const cv::Exception& e)
+    {
+        c.fail(key, "not an opencv-matrix: " + e.msg);
+    }
+    return m;
+}
+
 // An N x 4 table: an opencv-matrix (N x 4 1-channel or N x 1 4-channel, any depth) or a sequence
 // of sequences of 4 numbers (hand-written JSON). Returned CV_64F, finite.
 Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const char* columns)
@@ -193,29 +222,7 @@ Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const cha
         }
         return m;
     }
-    if (!n.isMap())
-        c.fail(key, std::string("expected an N x 4 opencv-matrix of rows (") + columns +
-                        "), found " + describe(n));
-    // The header's size against the data it holds, before anything is allocated (a header of
-    // 10^9 rows would otherwise be allocated as such).
-    const FileNode rows = n["rows"], cols = n["cols"], data = n["data"];
-    if (rows.isInt() && cols.isInt() && data.isSeq())
-    {
-        const double cells = (double)(int)rows * (double)(int)cols;
-        const double held = (double)data.size();
-        if (!((int)rows >= 0 && (int)cols >= 0 && cells <= held && held <= 4.0 * cells))
-            c.fail(key, format("the opencv-matrix header says %d x %d but its data has %.0f "
-                               "values",
-                               (int)rows, (int)cols, held));
-    }
-    try
-    {
-        n >> m;
-    }
-    catch (const cv::Exception& e)
-    {
-        c.fail(key, "not an opencv-matrix: " + e.msg);
-    }
+    m = readMatrix(n, c, key, std::string("an N x 4 opencv-matrix of rows (") + columns + ")");
     if (m.dims == 2 && m.cols == 1 && m.channels() == 4)
         m = m.reshape(1, m.rows);
     if (m.dims != 2 || m.cols != 4 || m.channels() != 1)

@@ -73,6 +73,10 @@ int readAngleOrder(const FileNode& n, const Ctx& c, const std::string& key);  //
 
 // ---- tables (observations, control points) --------------------------------------------------
 
+//! An opencv-matrix map of the file, its header (integer rows and cols) checked against the size of
+//! its data before cv::read() allocates it; fails naming `key` and `expected` ("a 3 x 3 ...").
+Mat readMatrix(const FileNode& n, const Ctx& c, const std::string& key,
+               const std::string& expected);
 //! An N x 4 table of the file (opencv-matrix or sequence of sequences), CV_64F, finite.
 Mat readTable(const FileNode& n, const Ctx& c, const std::string& key, const char* columns);
 //! Rows (image index, point id, x, y): every value finite and at most 1e150 in magnitude (the rules

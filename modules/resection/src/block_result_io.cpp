@@ -73,8 +73,7 @@ BlockImage readImageResult(const FileNode& n, const Ctx& c, const std::string& k
     BlockImage im;
     name = readString(n["name"], c, sub(key, "name"));
     im.oriented = readBool(n["oriented"], c, sub(key, "oriented"));
-    Mat R;
-    n["R"] >> R;
+    Mat R = readMatrix(n["R"], c, sub(key, "R"), "a 3 x 3 opencv-matrix");
     if (R.rows != 3 || R.cols != 3 || R.channels() != 1)
         c.fail(sub(key, "R"), "expected a 3 x 3 opencv-matrix, found " + describe(n["R"]));
     R.convertTo(R, CV_64F);
@@ -201,14 +200,7 @@ void readBlockResult(const String& filename, std::vector<String>& imageNames,
     Mat table(0, 5, CV_64F);
     if (!(pn.isSeq() && pn.size() == 0))
     {
-        try
-        {
-            pn >> table;
-        }
-        catch (const cv::Exception& e)
-        {
-            c.fail("points", "not an opencv-matrix: " + e.msg);
-        }
+        table = blockio::readMatrix(pn, c, "points", "an N x 5 opencv-matrix");
         if (table.cols != 5 || table.channels() != 1)
             c.fail("points", format("is %d x %d: rows (id, X, Y, Z, rays) are needed", table.rows,
                                     table.cols));

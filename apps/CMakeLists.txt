@@ -12,7 +12,7 @@ resection_target_warnings(resection_block)
 set_target_properties(resection_block PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS resection_block RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# The end-to-end test of test/test_block_io.cpp runs the program it finds here.
+# The end-to-end test of test/test_block_io_cli.cpp runs the program it finds here.
 if(TARGET resection_test)
     add_dependencies(resection_test resection_block)
     target_compile_definitions(resection_test PRIVATE

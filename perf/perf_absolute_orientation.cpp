@@ -36,7 +36,7 @@ namespace {
 namespace rs = cv::resection;
 namespace core = cv::resection::core;
 
-constexpr std::uint64_t kSeed = 19930624u;  // the seed of test_absolute_orientation.cpp
+constexpr std::uint64_t kSeed = 19930624u;  // the tests' seed, abstest::kSeed
 constexpr size_t kSets = 100;
 
 double uniform(core::SplitMix64& g) { return static_cast<double>(g.next() >> 11) * 0x1.0p-53; }

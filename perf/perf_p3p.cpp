@@ -43,7 +43,7 @@
 
 namespace {
 
-constexpr std::uint64_t kSeed = 20240611u;  // the seed of test_p3p_random.cpp
+constexpr std::uint64_t kSeed = 20240611u;  // the tests' seed, p3ptest::kSeed
 constexpr size_t kInstances = 1000;
 
 // Everything the solvers read, precomputed once; immutable after construction.

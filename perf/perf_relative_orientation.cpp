@@ -70,7 +70,7 @@ using namespace resection_test::stereo;
 namespace rs = cv::resection;
 namespace core = cv::resection::core;
 
-constexpr std::uint64_t kSeed = 19930622u;  // the seed of test_relative_orientation.cpp
+constexpr std::uint64_t kSeed = 19930622u;  // the tests' seed, rotest::kSeed
 constexpr size_t kPairs = 200;
 constexpr int kRowPoints = 200;                   // the RANSAC rows of issue 14, part 4
 constexpr int kRowOutliers[] = {10, 30, 60, 70};  // percent

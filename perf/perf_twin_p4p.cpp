@@ -33,7 +33,7 @@
 
 namespace {
 
-constexpr std::uint64_t kSeed = 19970301u;  // the seed of test_twin_p4p.cpp
+constexpr std::uint64_t kSeed = 19970301u;  // the tests' seed, twintest::kSeed
 
 struct Problem
 {

@@ -658,7 +658,7 @@ struct Config : CommonOptions
     std::vector<double> noise = {0.0, 0.5, 1.0};
     double kTau = 100.0;
 
-    Config() { seed = 20240611u; }  // the seed of test_p3p_random.cpp
+    Config() { seed = 20240611u; }  // the tests' seed, p3ptest::kSeed
 };
 
 std::vector<double> parseList(const std::string& s)
@@ -793,7 +793,7 @@ int run(const Config& cfg)
         std::cerr << familyName(f) << " done\n";
     }
 
-    // 3. Failure rate vs the distance to the danger cylinder (test_p3p_random.cpp's sweep, finer).
+    // 3. Failure rate vs the distance to the danger cylinder (test_p3p_families.cpp's sweep, finer).
     const double rhos[] = {1e-1, 3e-2, 1e-2, 3e-3, 1e-3,  3e-4, 1e-4,
                            1e-5, 1e-6, 1e-7, 1e-8, 1e-10, 0.0};
     std::vector<double> cylNoise = {0.0};

@@ -270,7 +270,7 @@ std::vector<Row> runSet(const SetSpec& spec, const std::vector<SolverDef>& defs,
 int run(int argc, char** argv)
 {
     CommonOptions opt;
-    opt.seed = 19930622u;  // the seed of test_relative_orientation.cpp
+    opt.seed = 19930622u;  // the tests' seed, rotest::kSeed
     const size_t pairs =
         parseSetCommandLine(argc, argv, "accuracy_relative", "--pairs", 2000, 10, opt);
     const int threads = opt.threads;

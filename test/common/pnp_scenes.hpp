@@ -2,7 +2,7 @@
 // Copyright 2026 The resection authors.
 //
 // The seeded generator of robust-PnP scenes (many 3D-2D correspondences, a known share of them
-// outliers) shared by test/test_pnp_ransac.cpp and perf/perf_pnp_ransac.cpp. Header-only, no global
+// outliers) shared by test/test_pnp_ransac*.cpp and perf/perf_pnp_ransac.cpp. Header-only, no global
 // state: a scene is a pure function of its SceneSpec, drawn from its own resection_test::Rng (the
 // platform-independent conversions of p3p_instances.hpp) seeded by splitmix64 of the spec, so any
 // scene can be regenerated from the spec printed in a failure report.

@@ -2,7 +2,7 @@
 // Copyright 2026 The resection authors.
 //
 // The one seeded generator of synthetic twin P4P problems (Grafarend & Shan 1997) shared by
-// test/test_twin_p4p.cpp and perf/perf_twin_p4p.cpp. Header-only, no global state: a scene is a
+// test/test_twin_p4p*.cpp and perf/perf_twin_p4p.cpp. Header-only, no global state: a scene is a
 // pure function of (geometry, seed, index, options), drawn from its own std::mt19937_64 (the Rng of
 // p3p_instances.hpp) seeded by mixing the three numbers.
 //

@@ -86,6 +86,21 @@ void checkFinite(const Ctx& c, const std::string& key, const double* v, int coun
                             ": NaN or Inf is not accepted");
 }
 
+void checkFiniteFields(const Ctx& c, std::initializer_list<std::pair<const char*, double>> fields)
+{
+    for (const auto& field : fields)
+        checkFinite(c, field.first, &field.second, 1);
+}
+
+void checkFinitePose(const Ctx& c, const std::string& key, const std::string& of, const Matx33d& R,
+                     const Vec3d& centre, const Vec3d& angles, double rmsError)
+{
+    checkFinite(c, sub(key, "R"), R.val, 9, of);
+    checkFinite(c, sub(key, "centre"), centre.val, 3, of);
+    checkFinite(c, sub(key, "angles"), angles.val, 3, of);
+    checkFinite(c, sub(key, "rmsError"), &rmsError, 1, of);
+}
+
 // ---- scalar readers -------------------------------------------------------------------------
 
 double readNumber(const FileNode& n, const Ctx& c, const std::string& key)

@@ -11,8 +11,10 @@
 #include <opencv2/core.hpp>
 
 #include <functional>
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "opencv2/resection/block.hpp"
@@ -58,6 +60,12 @@ std::string describe(const FileNode& n);  //!< "the string \"abc\"", "a map", ..
 //! the value and `of` (e.g. "of photograph 'IMG_1.JPG'") when it is given: what the readers refuse.
 void checkFinite(const Ctx& c, const std::string& key, const double* v, int count,
                  const std::string& of = std::string());
+//! checkFinite() of each named value (key, value).
+void checkFiniteFields(const Ctx& c, std::initializer_list<std::pair<const char*, double>> fields);
+//! checkFinite() of the pose fields shared by BlockImage and BundleImage, keys "<key>.R",
+//! "<key>.centre", "<key>.angles", "<key>.rmsError", messages naming `of` (the photograph).
+void checkFinitePose(const Ctx& c, const std::string& key, const std::string& of, const Matx33d& R,
+                     const Vec3d& centre, const Vec3d& angles, double rmsError);
 
 // ---- scalar readers: each throws naming the key and what was found ---------------------------
 

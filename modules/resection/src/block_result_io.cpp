@@ -5,7 +5,6 @@
 // Every error names the function, the file (or argument), the key and the offending value.
 #include <algorithm>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "array_io.hpp"
@@ -75,7 +74,9 @@ BlockImage readImageResult(const FileNode& n, const Ctx& c, const std::string& k
     im.oriented = readBool(n["oriented"], c, sub(key, "oriented"));
     Mat R = readMatrix(n["R"], c, sub(key, "R"), "a 3 x 3 opencv-matrix");
     if (R.rows != 3 || R.cols != 3 || R.channels() != 1)
-        c.fail(sub(key, "R"), "expected a 3 x 3 opencv-matrix, found " + describe(n["R"]));
+        c.fail(sub(key, "R"), format("is %d x %d with %d channel(s): a 3 x 3 opencv-matrix is "
+                                     "needed",
+                                     R.rows, R.cols, R.channels()));
     R.convertTo(R, CV_64F);
     im.R = Matx33d(R);
     const std::vector<double> centre = readNumbers(n["centre"], c, sub(key, "centre"), 3);
@@ -102,21 +103,17 @@ void checkResultValues(const std::vector<String>& names, const std::vector<Block
     {
         const BlockImage& im = images[i];
         const std::string key = sub("images", i);
-        const std::string of = "photograph '" + imageName(names, i) + "'";
-        checkFinite(c, sub(key, "R"), im.R.val, 9, of);
-        checkFinite(c, sub(key, "centre"), im.centre.val, 3, of);
-        checkFinite(c, sub(key, "angles"), im.angles.val, 3, of);
-        checkFinite(c, sub(key, "rmsError"), &im.rmsError, 1, of);
+        checkFinitePose(c, key, "photograph '" + imageName(names, i) + "'", im.R, im.centre,
+                        im.angles, im.rmsError);
         checkStorableString(c, sub(key, "reason"), im.reason);
     }
     checkFinite(c, "report.connectionRms", r.connectionRms.data(),
                 static_cast<int>(r.connectionRms.size()));
-    for (const auto& field : {std::make_pair("report.imageRms", r.imageRms),
-                              std::make_pair("report.inlierThreshold", r.inlierThreshold),
-                              std::make_pair("report.controlScale", r.controlScale),
-                              std::make_pair("report.controlRms", r.controlRms),
-                              std::make_pair("report.seconds", r.seconds)})
-        checkFinite(c, field.first, &field.second, 1);
+    checkFiniteFields(c, {{"report.imageRms", r.imageRms},
+                          {"report.inlierThreshold", r.inlierThreshold},
+                          {"report.controlScale", r.controlScale},
+                          {"report.controlRms", r.controlRms},
+                          {"report.seconds", r.seconds}});
 }
 
 BlockReport readReport(const FileNode& n, const Ctx& c)

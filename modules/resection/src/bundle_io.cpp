@@ -67,19 +67,15 @@ void checkResultValues(const std::vector<String>& names, const std::vector<Bundl
         const BundleImage& im = images[i];
         const std::string key = sub("images", i);
         const std::string of = "photograph '" + imageName(names, i) + "'";
-        checkFinite(c, sub(key, "R"), im.R.val, 9, of);
-        checkFinite(c, sub(key, "centre"), im.centre.val, 3, of);
-        checkFinite(c, sub(key, "angles"), im.angles.val, 3, of);
+        checkFinitePose(c, key, of, im.R, im.centre, im.angles, im.rmsError);
         checkFinite(c, sub(key, "centreSigma"), im.centreSigma.val, 3, of);
         checkFinite(c, sub(key, "anglesSigma"), im.anglesSigma.val, 3, of);
-        checkFinite(c, sub(key, "rmsError"), &im.rmsError, 1, of);
     }
-    for (const auto& field :
-         {std::make_pair("report.sigma0", r.sigma0), std::make_pair("report.rmsError", r.rmsError),
-          std::make_pair("report.initialRmsError", r.initialRmsError),
-          std::make_pair("report.controlRms", r.controlRms),
-          std::make_pair("report.seconds", r.seconds)})
-        checkFinite(c, field.first, &field.second, 1);
+    checkFiniteFields(c, {{"report.sigma0", r.sigma0},
+                          {"report.rmsError", r.rmsError},
+                          {"report.initialRmsError", r.initialRmsError},
+                          {"report.controlRms", r.controlRms},
+                          {"report.seconds", r.seconds}});
     checkFinite(c, "report.pointRms", r.pointRms.data(), static_cast<int>(r.pointRms.size()));
     for (size_t k = 0; k < r.cameraSigmas.size(); ++k)
         for (const auto& v : interiorValues(r.cameraSigmas[k]))

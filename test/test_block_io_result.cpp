@@ -137,33 +137,29 @@ TEST(BlockIo, ResultFileWithoutPointsRoundTrips)
     }
 }
 
-// A result file whose matrix headers were edited is refused naming the key before anything is
-// allocated: a `cols` that is not a number (which cv::read() takes for INT_MAX), a row count beyond
-// the data.
-TEST(BlockIo, ResultFileWithDamagedMatrixHeadersIsRefusedByKey)
+// A result file whose matrices were edited is refused naming the key: a `cols` that is not a number
+// (which cv::read() takes for INT_MAX) or a row count beyond the data before anything is allocated,
+// a NaN or an infinity among the elements of an R (JSON as YAML).
+TEST(BlockIo, ResultFileWithDamagedMatricesIsRefusedByKey)
 {
     TempDir dir;
     const Block b = makeBlock(3, 7, 6, false);  // 7 x 5 points
     const std::string good = dir.file("good.yml");
     rs::writeBlockResult(good, b.names, b.images, b.ids, b.points, cv::noArray(),
                          rs::BlockReport());
-    const std::string text = slurp(good);
-    const auto damaged = [&](const std::string& from, const std::string& to, size_t nth) {
-        size_t at = text.find(from);
-        for (size_t k = 0; k < nth && at != std::string::npos; ++k)
-            at = text.find(from, at + 1);
-        EXPECT_NE(at, std::string::npos) << from;
+    std::string text = slurp(good), ext = ".yml";
+    // readBlockResult() of the text with [at, at + size) replaced by `to`: the message.
+    const auto damagedAt = [&](size_t at, size_t size, const std::string& to) {
         std::string t = text;
-        if (at != std::string::npos)
-            t.replace(at, from.size(), to);
-        std::ofstream(dir.file("bad.yml")) << t;
+        t.replace(at, size, to);
+        std::ofstream(dir.file("bad" + ext)) << t;
         try
         {
             std::vector<cv::String> names;
             std::vector<rs::BlockImage> images;
             cv::Mat ids, points, rays;
             rs::BlockReport r;
-            rs::readBlockResult(dir.file("bad.yml"), names, images, ids, points, rays, r);
+            rs::readBlockResult(dir.file("bad" + ext), names, images, ids, points, rays, r);
         }
         catch (const cv::Exception& e)
         {
@@ -171,6 +167,14 @@ TEST(BlockIo, ResultFileWithDamagedMatrixHeadersIsRefusedByKey)
             return e.msg;
         }
         return std::string("no exception");
+    };
+    // The same of the nth (from 0) occurrence of `from`.
+    const auto damaged = [&](const std::string& from, const std::string& to, size_t nth) {
+        size_t at = text.find(from);
+        for (size_t k = 0; k < nth && at != std::string::npos; ++k)
+            at = text.find(from, at + 1);
+        EXPECT_NE(at, std::string::npos) << from;
+        return at == std::string::npos ? std::string("not found") : damagedAt(at, from.size(), to);
     };
     std::string m = damaged("cols: 3", "cols: { a: 1 }", 1);  // R of the second image
     EXPECT_NE(m.find("'images[1].R'"), std::string::npos) << m;
@@ -181,6 +185,26 @@ TEST(BlockIo, ResultFileWithDamagedMatrixHeadersIsRefusedByKey)
     m = damaged("rows: 7", "rows: 1000000000", 0);
     EXPECT_NE(m.find("'points'"), std::string::npos) << m;
     EXPECT_NE(m.find("1000000000 x 5"), std::string::npos) << m;
+    // The first element of the second image's R replaced by a NaN, an infinity.
+    const std::string json = dir.file("good.json");
+    rs::writeBlockResult(json, b.names, b.images, b.ids, b.points, cv::noArray(),
+                         rs::BlockReport());
+    for (const std::string& format : {std::string(".yml"), std::string(".json")})
+    {
+        text = slurp(format == ".yml" ? good : json), ext = format;
+        const size_t data = text.find("data", text.find("IMG_0001.JPG"));
+        const size_t first = text.find_first_of("-0123456789", data);
+        const size_t size = text.find_first_of(", ]", first) - first;
+        ASSERT_NE(data, std::string::npos);
+        for (const char* value : {".nan", ".inf", "-.inf"})
+        {
+            m = damagedAt(first, size, value);
+            EXPECT_NE(m.find("'images[1].R'"), std::string::npos)
+                << format << " " << value << ": " << m;
+            EXPECT_NE(m.find("element 0 is"), std::string::npos) << m;
+            EXPECT_NE(m.find("NaN or Inf is not accepted"), std::string::npos) << m;
+        }
+    }
 }
 
 // writeBlockResult refuses what readBlockResult refuses: a NaN or infinite value of an image (R,

@@ -79,6 +79,7 @@ BlockImage readImageResult(const FileNode& n, const Ctx& c, const std::string& k
                                      R.rows, R.cols, R.channels()));
     R.convertTo(R, CV_64F);
     im.R = Matx33d(R);
+    checkFinite(c, sub(key, "R"), im.R.val, 9);
     const std::vector<double> centre = readNumbers(n["centre"], c, sub(key, "centre"), 3);
     const std::vector<double> angles = readNumbers(n["angles_deg"], c, sub(key, "angles_deg"), 3);
     for (int k = 0; k < 3; ++k)

@@ -194,8 +194,8 @@ TEST(BlockIo, ResultFileWithDamagedMatricesIsRefusedByKey)
         text = slurp(format == ".yml" ? good : json), ext = format;
         const size_t data = text.find("data", text.find("IMG_0001.JPG"));
         const size_t first = text.find_first_of("-0123456789", data);
+        ASSERT_NE(first, std::string::npos) << format;
         const size_t size = text.find_first_of(", ]", first) - first;
-        ASSERT_NE(data, std::string::npos);
         for (const char* value : {".nan", ".inf", "-.inf"})
         {
             m = damagedAt(first, size, value);
